@@ -1,0 +1,234 @@
+"""Integral-Lagrangian dynamics of the floating snake (SPEC section 3).
+
+    M(Q) Q'' + C(Q, Q') Q' + D Q' + G(Q) = [0; tau_e] + sum_jk J_jk^T S_jk
+
+Mass model: each module's mass is spread uniformly along its neutral axis as a stack of thin
+discs of radius r (per unit mass, inertia r^2/4, r^2/4, r^2/2 about the slice x, y, z axes).
+The integrals over xi are done by Gauss-Legendre quadrature with ``n_quad`` nodes per module
+(exact for polynomials of degree 2 n_quad - 1; the integrands are analytic, so the error falls
+geometrically: ``tests/custom_model/test_dynamics.py`` shows it). With the kinetic energy
+
+    T = 1/2 sum_modules int_0^1 m (|v|^2 + w^T I w) dxi,
+
+the generalised inertia is M = sum m (Jv Jv^T + Jw I Jw^T) and the Coriolis/centrifugal vector
+C Q' is formed in Kane's (equivalent) form, sum m [Jv (J'v Q') + Jw (I J'w Q' + w x I w)],
+from the bias accelerations the kinematics propagates along the chain. G holds gravity and the
+actuator elasticity K l; D = eta on the 2n joint rates; tau_e = k_p P.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .kinematics import (
+    DEFAULT_SERIES_TERMS,
+    SliceState,
+    SnakeKinematics,
+    cross,
+    ring_sigma,
+    ring_xi,
+    skin_offsets,
+)
+from .params import SnakeParams, WaterParams
+from .water import NoWater, PointForces, make_water_model
+
+DEFAULT_QUADRATURE = 6
+
+
+@dataclass
+class WaterState:
+    """Skin points and their water forces at one state (ring-major, n_rings * n_sigma points)."""
+
+    x: np.ndarray  # (N, 3) positions [m]
+    v: np.ndarray  # (N, 3) velocities [m/s]
+    forces: PointForces
+    offsets: np.ndarray  # (R, n_sigma, 3) offsets from the ring centres [m]
+
+
+class SnakeDynamics:
+    """Terms of the equation of motion for one robot in one water.
+
+    Args:
+        params, water: the robot and the water.
+        n_quad: Gauss-Legendre nodes per module for the mass integrals.
+        terms: terms of the modal series.
+    """
+
+    def __init__(
+        self,
+        params: SnakeParams,
+        water: WaterParams,
+        n_quad: int = DEFAULT_QUADRATURE,
+        terms: int = DEFAULT_SERIES_TERMS,
+    ) -> None:
+        if not isinstance(n_quad, int) or not 1 <= n_quad <= 64:
+            raise ValueError(f"n_quad must be an integer in [1, 64], got {n_quad!r}")
+        self.params, self.water = params, water
+        self.n_quad = n_quad
+        n = params.n_modules
+        nodes, weights = np.polynomial.legendre.leggauss(n_quad)
+        local = 0.5 * (nodes + 1.0)
+        self.mass_xi = (np.arange(n)[:, None] + local[None, :]).reshape(-1)
+        self.mass = np.tile(0.5 * weights * params.module_mass, n)  # kg per node
+        self.ring_xi = ring_xi(params, water)
+        self.sigma = ring_sigma(water)
+        self.n_mass = self.mass_xi.size
+        self.kin = SnakeKinematics(params, np.concatenate([self.mass_xi, self.ring_xi]), terms)
+        r2 = params.radius**2
+        self.disc_inertia = r2 * np.array([0.25, 0.25, 0.5])  # per unit mass, slice axes
+        # sqrt weights so that M = A A^T with one matrix product.
+        self._sqrt_m = np.sqrt(self.mass)[:, None, None]
+        self._sqrt_mi = np.sqrt(self.mass[:, None] * self.disc_inertia[None, :])[:, None, :]
+        self.water_model = make_water_model(water)
+        self.has_water = not isinstance(self.water_model, NoWater)
+        self.ndof = params.n_dof
+        self.kp = params.pressure_gain
+
+    # -- pieces --------------------------------------------------------------------------------
+    def split(self, state: SliceState) -> tuple[SliceState, SliceState]:
+        """Split an evaluation into its mass-node and skin-ring parts."""
+        k = self.n_mass
+
+        def part(sl: slice) -> SliceState:
+            get = lambda a: None if a is None else a[sl]  # noqa: E731
+            return SliceState(*(get(getattr(state, f)) for f in ("x", "R", "Jv", "Jw", "v", "w", "a", "al")))
+
+        return part(slice(0, k)), part(slice(k, None))
+
+    def mass_matrix(self, mass: SliceState) -> np.ndarray:
+        """M (N, N) from the mass-node kinematics."""
+        jwb = mass.Jw @ mass.R  # angular Jacobian in slice axes
+        a = np.concatenate([mass.Jv * self._sqrt_m, jwb * self._sqrt_mi], axis=2)
+        a = a.transpose(1, 0, 2).reshape(self.ndof, -1)
+        return a @ a.T
+
+    def coriolis(self, mass: SliceState) -> np.ndarray:
+        """C(Q, Q') Q' (N,), Kane's form of the Lagrangian velocity-product terms."""
+        jwb = mass.Jw @ mass.R
+        rt = mass.R.transpose(0, 2, 1)
+        wb = np.einsum("sij,sj->si", rt, mass.w)
+        alb = np.einsum("sij,sj->si", rt, mass.al)
+        iw = self.disc_inertia * wb
+        rot = self.disc_inertia * alb + cross(wb, iw)
+        m = self.mass[:, None]
+        return np.einsum("skc,sc->k", mass.Jv, m * mass.a) + np.einsum("skc,sc->k", jwb, m * rot)
+
+    def gravity(self, mass: SliceState) -> np.ndarray:
+        """Gravity's generalised force dV/dQ (N,)."""
+        return self.params.gravity * (mass.Jv[:, :, 2].T @ self.mass)
+
+    def elastic(self, q_all: np.ndarray) -> np.ndarray:
+        g = np.zeros(self.ndof)
+        g[6:] = self.params.stiffness * q_all[6:]
+        return g
+
+    def damping(self, qd_all: np.ndarray) -> np.ndarray:
+        d = np.zeros(self.ndof)
+        d[6:] = self.params.damping * qd_all[6:]
+        return d
+
+    def actuation(self, pressures: np.ndarray) -> np.ndarray:
+        tau = np.zeros(self.ndof)
+        tau[6:] = self.kp * np.asarray(pressures, float)
+        return tau
+
+    def water_state(self, rings: SliceState) -> WaterState:
+        """Skin point positions, velocities and water forces from the ring kinematics."""
+        d = skin_offsets(rings, self.params.radius, self.sigma)
+        x = (rings.x[:, None, :] + d).reshape(-1, 3)
+        if rings.v is None:
+            v = np.zeros_like(x)
+        else:
+            v = (rings.v[:, None, :] + cross(rings.w[:, None, :], d)).reshape(-1, 3)
+        return WaterState(x, v, self.water_model.forces(x, v), d)
+
+    def water_generalised(self, rings: SliceState, ws: WaterState) -> np.ndarray:
+        """sum_jk J_jk^T S_jk, reduced per ring to a force and a moment about its centre."""
+        f = ws.forces.force.reshape(ws.offsets.shape)
+        fsum = f.sum(axis=1)
+        msum = cross(ws.offsets, f).sum(axis=1)
+        return np.einsum("rkc,rc->k", rings.Jv, fsum) + np.einsum("rkc,rc->k", rings.Jw, msum)
+
+    def point_jacobians(self, rings: SliceState, offsets: np.ndarray) -> np.ndarray:
+        """Translational Jacobians (N_points, ndof, 3) of the skin points."""
+        jp = rings.Jv[:, None] + cross(rings.Jw[:, None], offsets[:, :, None, :])
+        return jp.reshape(-1, self.ndof, 3)
+
+    # -- the equation of motion ------------------------------------------------------------------
+    def evaluate(self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray) -> dict:
+        """All terms at one state: M, and the right-hand side h with M Q'' = h."""
+        state = self.kin.evaluate(q_all, qd_all)
+        mass, rings = self.split(state)
+        m = self.mass_matrix(mass)
+        h = (
+            self.actuation(pressures)
+            - self.coriolis(mass)
+            - self.damping(qd_all)
+            - self.gravity(mass)
+            - self.elastic(q_all)
+        )
+        ws = None
+        if self.has_water:
+            ws = self.water_state(rings)
+            h = h + self.water_generalised(rings, ws)
+        return {"M": m, "h": h, "mass": mass, "rings": rings, "water": ws}
+
+    def acceleration(self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray) -> np.ndarray:
+        """Q'' (N,)."""
+        e = self.evaluate(q_all, qd_all, pressures)
+        return np.linalg.solve(e["M"], e["h"])
+
+    def state_jacobian(
+        self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray
+    ) -> np.ndarray:
+        """Approximate d f / d y of the first-order system y = [Q, Q'] (2N, 2N).
+
+        Keeps the stiff parts exactly: actuator elasticity and damping, and the water's
+        J^T (dS/dx) J and J^T (dS/dv) J; it drops dM/dQ, the Coriolis and gravity
+        derivatives, which are small at swimming speeds. It is only the Newton matrix of the
+        implicit solver, so it changes the cost of a step, never its accuracy.
+        """
+        n = self.ndof
+        state = self.kin.evaluate(q_all, qd_all)
+        mass, rings = self.split(state)
+        m = self.mass_matrix(mass)
+        kq = np.zeros((n, n))
+        cv = np.zeros((n, n))
+        idx = np.arange(6, n)
+        kq[idx, idx] = -self.params.stiffness
+        cv[idx, idx] = -self.params.damping
+        if self.has_water:
+            ws = self.water_state(rings)
+            sub = ws.forces.submerged
+            if np.any(sub):
+                jp = self.point_jacobians(rings, ws.offsets)[sub]
+                dfdx, dfdv = self.water_model.derivatives(ws.x[sub], ws.v[sub])
+                kq += np.einsum("pkc,pcd,pld->kl", jp, dfdx, jp)
+                cv += np.einsum("pkc,pcd,pld->kl", jp, dfdv, jp)
+        minv = np.linalg.inv(m)
+        jac = np.zeros((2 * n, 2 * n))
+        jac[:n, n:] = np.eye(n)
+        jac[n:, :n] = minv @ kq
+        jac[n:, n:] = minv @ cv
+        return jac
+
+    # -- diagnostics -----------------------------------------------------------------------------
+    def centre_of_mass(self, mass: SliceState) -> np.ndarray:
+        return self.mass @ mass.x / self.mass.sum()
+
+    def linear_momentum(self, mass: SliceState) -> np.ndarray:
+        return self.mass @ mass.v
+
+    def energy(self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray) -> float:
+        """Kinetic + gravitational + elastic energy - work potential of constant pressures [J]."""
+        state = self.kin.evaluate(q_all, qd_all)
+        mass, _ = self.split(state)
+        m = self.mass_matrix(mass)
+        kinetic = 0.5 * qd_all @ m @ qd_all
+        grav = self.params.gravity * (self.mass @ mass.x[:, 2])
+        l = q_all[6:]
+        elastic = 0.5 * self.params.stiffness * (l @ l)
+        work = self.kp * (np.asarray(pressures, float) @ l)
+        return float(kinetic + grav + elastic - work)
