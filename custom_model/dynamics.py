@@ -23,18 +23,21 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kinematics import (
+    _EPS_FLAT,
     DEFAULT_SERIES_TERMS,
+    EPS,
     SliceState,
     SnakeKinematics,
     cross,
     ring_sigma,
     ring_xi,
-    skin_offsets,
 )
 from .params import SnakeParams, WaterParams
 from .water import NoWater, PointForces, make_water_model
 
 DEFAULT_QUADRATURE = 6
+# (D.reshape(9) @ _LEVI_FLAT)_i = sum_jk eps_ijk D_jk: the moment from d^T F.
+_LEVI_FLAT = -EPS.transpose(1, 2, 0).reshape(9, 3)
 
 
 @dataclass
@@ -74,6 +77,7 @@ class SnakeDynamics:
         self.mass = np.tile(0.5 * weights * params.module_mass, n)  # kg per node
         self.ring_xi = ring_xi(params, water)
         self.sigma = ring_sigma(water)
+        self._ring_cs = params.radius * np.stack((np.cos(self.sigma), np.sin(self.sigma)))
         self.n_mass = self.mass_xi.size
         self.kin = SnakeKinematics(params, np.concatenate([self.mass_xi, self.ring_xi]), terms)
         r2 = params.radius**2
@@ -93,7 +97,9 @@ class SnakeDynamics:
 
         def part(sl: slice) -> SliceState:
             get = lambda a: None if a is None else a[sl]  # noqa: E731
-            return SliceState(*(get(getattr(state, f)) for f in ("x", "R", "Jv", "Jw", "v", "w", "a", "al")))
+            return SliceState(
+                *(get(getattr(state, f)) for f in ("x", "R", "Jv", "Jw", "v", "w", "a", "al"))
+            )
 
         return part(slice(0, k)), part(slice(k, None))
 
@@ -136,19 +142,24 @@ class SnakeDynamics:
 
     def water_state(self, rings: SliceState) -> WaterState:
         """Skin point positions, velocities and water forces from the ring kinematics."""
-        d = skin_offsets(rings, self.params.radius, self.sigma)
+        nr = rings.x.shape[0]
+        d_t = rings.R[:, :, :2] @ self._ring_cs  # (R, 3, n_sigma) offsets from the ring centres
+        d = d_t.transpose(0, 2, 1)
         x = (rings.x[:, None, :] + d).reshape(-1, 3)
         if rings.v is None:
             v = np.zeros_like(x)
         else:
-            v = (rings.v[:, None, :] + cross(rings.w[:, None, :], d)).reshape(-1, 3)
+            w_x_d = (rings.w @ _EPS_FLAT).reshape(nr, 3, 3) @ d_t  # w x d
+            v = (rings.v[:, :, None] + w_x_d).transpose(0, 2, 1).reshape(-1, 3)
         return WaterState(x, v, self.water_model.forces(x, v), d)
 
     def water_generalised(self, rings: SliceState, ws: WaterState) -> np.ndarray:
         """sum_jk J_jk^T S_jk, reduced per ring to a force and a moment about its centre."""
+        nr = rings.x.shape[0]
         f = ws.forces.force.reshape(ws.offsets.shape)
         fsum = f.sum(axis=1)
-        msum = cross(ws.offsets, f).sum(axis=1)
+        # sum_k d_k x F_k = eps_ijk (D^T F)_jk, one product for all rings.
+        msum = ((ws.offsets.transpose(0, 2, 1) @ f).reshape(nr, 9)) @ _LEVI_FLAT
         return np.einsum("rkc,rc->k", rings.Jv, fsum) + np.einsum("rkc,rc->k", rings.Jw, msum)
 
     def point_jacobians(self, rings: SliceState, offsets: np.ndarray) -> np.ndarray:
@@ -162,20 +173,19 @@ class SnakeDynamics:
         state = self.kin.evaluate(q_all, qd_all)
         mass, rings = self.split(state)
         m = self.mass_matrix(mass)
-        h = (
-            self.actuation(pressures)
-            - self.coriolis(mass)
-            - self.damping(qd_all)
-            - self.gravity(mass)
-            - self.elastic(q_all)
-        )
+        h = -self.coriolis(mass) - self.gravity(mass)
+        # Joint forces: pressure, elasticity K l and damping eta l' act on the extensions only.
+        p = self.params
+        h[6:] += self.kp * pressures - p.stiffness * q_all[6:] - p.damping * qd_all[6:]
         ws = None
         if self.has_water:
             ws = self.water_state(rings)
             h = h + self.water_generalised(rings, ws)
         return {"M": m, "h": h, "mass": mass, "rings": rings, "water": ws}
 
-    def acceleration(self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray) -> np.ndarray:
+    def acceleration(
+        self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray
+    ) -> np.ndarray:
         """Q'' (N,)."""
         e = self.evaluate(q_all, qd_all, pressures)
         return np.linalg.solve(e["M"], e["h"])

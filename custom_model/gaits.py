@@ -96,11 +96,18 @@ class Gait:
         elif self.function is not None:
             p = np.asarray(self.function(float(t)), float).reshape(-1)
         else:
-            j = np.repeat(np.arange(n_modules), 2)
-            k = np.tile(np.arange(2), n_modules)
-            phase = self.omega * t + k * math.pi + j * self.delta
-            p = self.offset + self.amplitude * np.sin(phase)
+            # The wave stays within offset +- amplitude: checking those two bounds is enough.
+            lo, hi = self.offset - self.amplitude, self.offset + self.amplitude
+            if lo < -1e-12 or hi > max_pressure + 1e-12:
+                self.validate(n_modules, max_pressure, 0.0)
+            return self.offset + self.amplitude * np.sin(self.omega * t + self._phases(n_modules))
         return self._checked(p, n_modules, max_pressure, t)
+
+    def _phases(self, n_modules: int) -> np.ndarray:
+        """(k-1) pi + (j-1) delta for P11, P12, P21, ... [rad]."""
+        j = np.repeat(np.arange(n_modules), 2)
+        k = np.tile(np.arange(2), n_modules)
+        return k * math.pi + j * self.delta
 
     def pressure_bounds(self) -> tuple[float, float]:
         """Smallest and largest pressure the wave reaches [bar] (wave and constant gaits)."""
@@ -120,7 +127,8 @@ class Gait:
             if lo < -1e-12 or hi > max_pressure + 1e-12:
                 raise ValueError(
                     f"Gait '{self.name}' reaches pressures [{lo:g}, {hi:g}] bar; allowed "
-                    f"[0, {max_pressure:g}] (offset - amplitude >= 0, offset + amplitude <= max)"
+                    f"[0, {max_pressure:g}] bar (need offset - amplitude >= 0 and "
+                    "offset + amplitude <= max_pressure)"
                 )
         else:
             for t in np.linspace(0.0, duration, 101):

@@ -6,19 +6,24 @@ A module j bends by ``phi_j = (l_j1 - l_j2) / (2 r)`` in its section x-z plane a
     p(xi) = L xi (-f1(xi phi), 0, f2(xi phi)),   R(xi) = Ry(-xi phi),
     f1(theta) = (1 - cos theta) / theta,          f2(theta) = sin theta / theta,
 
-the constant-curvature arc. Following Godage's modal kinematics, f1 and f2 (and through
-cos = 1 - theta f1, sin = theta f2 the rotation) are evaluated as truncated Taylor series, which
-have no singularity at phi = 0. ``DEFAULT_SERIES_TERMS = 12`` terms in theta^2 keep the error
-against the closed form below 1e-13 m for |phi| <= 3 rad and below 1e-8 m up to
-``MAX_BEND = 5`` rad (the remainder is ~ L theta^24 / 25!); ``tests/custom_model`` shows both and
-the convergence with the number of terms.
+the constant-curvature arc. Written as a complex number x + i z of the section x-z plane,
+p = L xi i E(xi phi) with E(theta) = (e^{i theta} - 1) / (i theta) = sum_k (i theta)^k / (k+1)!,
+and Ry(-theta) is the multiplication by e^{i theta} = 1 + i theta E(theta). Following Godage's
+modal kinematics, E and its derivatives are evaluated as this truncated Taylor series, which has
+no singularity at phi = 0 (the closed form divides by phi). With ``DEFAULT_SERIES_TERMS = 24``
+powers of theta the truncation error is below L |theta|^24 / 25!: under 1e-13 m for
+|phi| <= 3 rad and under 1e-8 m up to ``MAX_BEND = 5`` rad, where a run stops;
+``tests/custom_model/test_kinematics.py`` checks both and the convergence with the order.
 
-The whole body is ``T(Q, xi) = T_b(Q) prod_j T_j``: the kinematics is a chain, evaluated module
-by module. For every requested slice it returns position, orientation, the translational and
-angular Jacobians with respect to the 12 (6 + 2n) generalised coordinates Q and, given Q', the
-velocities and the velocity-product ("bias") accelerations J' Q' that the Coriolis term needs.
-Jacobians are stored dof-major, ``Jv[s, k, :] = d x_s / d Q_k``, so that cross products act on
-the last axis.
+The whole body is ``T(Q, xi) = T_b(Q) prod_j T_j``. Every module bends about its section y axis,
+which Ry leaves unchanged, so the product of the module transforms stays in the base frame's
+x-z plane: frame angles are cumulative sums of the bends and module origins cumulative sums of
+the rotated tip vectors, all in complex arithmetic vectorised over slices and modules. The base
+transform then places the plane in the world. For every requested slice the kinematics returns
+position, orientation, the translational and angular Jacobians with respect to the 6 + 2n
+generalised coordinates Q and, given Q', the velocities and the velocity-product ("bias")
+accelerations J' Q' that the Coriolis term needs. Jacobians are stored dof-major,
+``Jv[s, k, :] = d x_s / d Q_k``.
 """
 
 from __future__ import annotations
@@ -30,13 +35,20 @@ import numpy as np
 
 from .params import SnakeParams, WaterParams
 
-DEFAULT_SERIES_TERMS = 12
-MAX_BEND = 5.0  # rad: beyond this the 12-term series loses 1e-8 m accuracy; a run stops there
+DEFAULT_SERIES_TERMS = 24
+MAX_BEND = 5.0  # rad: beyond this the 24-term series loses 1e-8 m accuracy; a run stops there
 EULER_LIMIT = 1e-3  # |cos beta| below this is the Euler singularity (snake standing vertical)
 
 # Section frame -> world at Q = 0: neutral axis (+z) along world +x, actuator 1 (+x) along
 # world +y, bending axis (+y) along world +z, so the straight snake lies horizontally.
 R0 = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+
+# skew(w) = EPS @ w is the matrix with skew(w) @ x = w x x.
+EPS = np.zeros((3, 3, 3))
+EPS[0, 2, 1], EPS[1, 0, 2], EPS[2, 1, 0] = 1.0, 1.0, 1.0
+EPS[0, 1, 2], EPS[1, 2, 0], EPS[2, 0, 1] = -1.0, -1.0, -1.0
+_EPS_FLAT = EPS.reshape(9, 3).T  # (r @ _EPS_FLAT).reshape(-1, 3, 3) = skew(r), batched
+_EYE3 = np.eye(3)
 
 
 class KinematicsError(ValueError):
@@ -50,45 +62,45 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
 
 
-def _series_coefficients(terms: int) -> np.ndarray:
-    """Coefficients in u = theta^2 of f1/theta, f1', f1''/theta, f2, f2'/theta, f2''."""
-    c = np.zeros((6, terms))
+def series_coefficients(terms: int) -> np.ndarray:
+    """Complex coefficients (terms, 3) of theta^j in E, E' and E'' (see the module docstring)."""
+    c = np.zeros((terms, 3), complex)
     for k in range(terms):
-        a = (-1) ** k / math.factorial(2 * k + 2)  # f1 = sum a_k theta^(2k+1)
-        b = (-1) ** k / math.factorial(2 * k + 1)  # f2 = sum b_k theta^(2k)
-        c[0, k] = a
-        c[1, k] = a * (2 * k + 1)
-        c[3, k] = b
+        a = 1j**k / math.factorial(k + 1)
+        c[k, 0] += a
         if k >= 1:
-            c[2, k - 1] = a * (2 * k + 1) * (2 * k)
-            c[4, k - 1] = b * 2 * k
-            c[5, k - 1] = b * 2 * k * (2 * k - 1)
+            c[k - 1, 1] += k * a
+        if k >= 2:
+            c[k - 2, 2] += k * (k - 1) * a
     return c
 
 
-def _modal_eval(theta: np.ndarray, coeffs: np.ndarray) -> np.ndarray:
-    """Series evaluation on a flat theta array: powers of theta^2 times the coefficients."""
-    u = theta * theta
-    powers = np.empty((theta.size, coeffs.shape[1]))
-    powers[:, 0] = 1.0
-    powers[:, 1:] = u[:, None]
-    np.cumprod(powers, axis=1, out=powers)
-    s = (powers @ coeffs.T).T
-    return np.stack((theta * s[0], s[3], s[1], theta * s[4], theta * s[2], s[5]))
+def _powers(theta: np.ndarray, terms: int) -> np.ndarray:
+    p = np.empty((theta.size, terms))
+    p[:, 0] = 1.0
+    p[:, 1:] = theta[:, None]
+    return np.cumprod(p, axis=1, out=p)
 
 
-def modal_functions(theta: np.ndarray, terms: int = DEFAULT_SERIES_TERMS) -> np.ndarray:
-    """f1, f2 and their first two derivatives at theta, from the truncated series.
-
-    Returns an array (6, *theta.shape): f1, f2, f1', f2', f1'', f2''.
-    """
+def modal_series(theta: np.ndarray, terms: int = DEFAULT_SERIES_TERMS) -> np.ndarray:
+    """E, E' and E'' at theta from the truncated series: complex array (3, *theta.shape)."""
     theta = np.asarray(theta, float)
-    out = _modal_eval(theta.reshape(-1), _series_coefficients(terms))
-    return out.reshape((6, *theta.shape))
+    out = _powers(theta.reshape(-1), terms) @ series_coefficients(terms)
+    return out.T.reshape((3, *theta.shape))
+
+
+def modal_arc(
+    phi: np.ndarray, length: np.ndarray, xi: np.ndarray, terms: int = DEFAULT_SERIES_TERMS
+) -> np.ndarray:
+    """The arc point p(xi) (..., 3) in the module frame, from the modal series."""
+    phi, length, xi = np.broadcast_arrays(*(np.asarray(a, float) for a in (phi, length, xi)))
+    e = modal_series(xi * phi, terms)[0]
+    z = 1j * length * xi * e
+    return np.stack((z.real, np.zeros_like(z.real), z.imag), -1)
 
 
 def closed_form_arc(phi: np.ndarray, length: np.ndarray, xi: np.ndarray) -> np.ndarray:
-    """The closed-form arc point p(xi) in the module frame (reference for tests; phi != 0)."""
+    """The closed-form arc point p(xi) in the module frame (the reference for tests; phi != 0)."""
     th = xi * phi
     return np.stack(
         (-length * (1 - np.cos(th)) / phi, np.zeros_like(th), length * np.sin(th) / phi), -1
@@ -97,22 +109,21 @@ def closed_form_arc(phi: np.ndarray, length: np.ndarray, xi: np.ndarray) -> np.n
 
 def euler_rotation(alpha: float, beta: float, gamma: float) -> np.ndarray:
     """R_b = Rz(alpha) Ry(beta) Rx(gamma) R0 (SPEC section 2)."""
-    ca, sa, cb, sb, cg, sg = (
-        math.cos(alpha),
-        math.sin(alpha),
-        math.cos(beta),
-        math.sin(beta),
-        math.cos(gamma),
-        math.sin(gamma),
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    cb, sb = math.cos(beta), math.sin(beta)
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    rzyx = np.array(
+        [
+            [ca * cb, ca * sb * sg - sa * cg, ca * sb * cg + sa * sg],
+            [sa * cb, sa * sb * sg + ca * cg, sa * sb * cg - ca * sg],
+            [-sb, cb * sg, cb * cg],
+        ]
     )
-    rz = np.array([[ca, -sa, 0.0], [sa, ca, 0.0], [0.0, 0.0, 1.0]])
-    ry = np.array([[cb, 0.0, sb], [0.0, 1.0, 0.0], [-sb, 0.0, cb]])
-    rx = np.array([[1.0, 0.0, 0.0], [0.0, cg, -sg], [0.0, sg, cg]])
-    return rz @ ry @ rx @ R0
+    return rzyx @ R0
 
 
 def euler_from_rotation(r: np.ndarray) -> tuple[float, float, float]:
-    """Inverse of :func:`euler_rotation`: (alpha, beta, gamma) with beta in (-pi/2, pi/2)."""
+    """Inverse of :func:`euler_rotation`: (alpha, beta, gamma) with beta in [-pi/2, pi/2]."""
     m = r @ R0.T  # = Rz Ry Rx
     beta = math.asin(max(-1.0, min(1.0, -m[2, 0])))
     alpha = math.atan2(m[1, 0], m[0, 0])
@@ -151,188 +162,167 @@ def split_global_xi(xi: np.ndarray, n_modules: int) -> tuple[np.ndarray, np.ndar
     return module, xi - module
 
 
-# Levi-Civita tensor: skew(w) = EPS @ w is the matrix with skew(w) @ x = w x x.
-EPS = np.zeros((3, 3, 3))
-EPS[0, 2, 1], EPS[1, 0, 2], EPS[2, 1, 0] = 1.0, 1.0, 1.0
-EPS[0, 1, 2], EPS[1, 2, 0], EPS[2, 0, 1] = -1.0, -1.0, -1.0
-_EPS_FLAT = EPS.reshape(9, 3).T  # (w @ _EPS_FLAT).reshape(-1, 3, 3) = skew(w), batched
-
-# Linear maps from the six modal functions (f1, f2, f1', f2', f1'', f2'') to the local shape
-# vectors g = (-f1, 0, f2), g' and g'' (p = L xi g(xi phi)).
-_SHAPE_MAP = np.zeros((6, 3, 3))
-_SHAPE_MAP[0, 0, 0], _SHAPE_MAP[1, 0, 2] = -1.0, 1.0
-_SHAPE_MAP[2, 1, 0], _SHAPE_MAP[3, 1, 2] = -1.0, 1.0
-_SHAPE_MAP[4, 2, 0], _SHAPE_MAP[5, 2, 2] = -1.0, 1.0
-_SHAPE_MAP = _SHAPE_MAP.reshape(6, 9)
-# Ry(-theta) = constant + cos(theta) RC + sin(theta) RS.
-_R_CONST = np.zeros((3, 3))
-_R_CONST[1, 1] = 1.0
-_R_COS = np.zeros((3, 3))
-_R_COS[0, 0] = _R_COS[2, 2] = 1.0
-_R_SIN = np.zeros((3, 3))
-_R_SIN[0, 2], _R_SIN[2, 0] = -1.0, 1.0
+def check_pose(q_all: np.ndarray, params: SnakeParams) -> None:
+    """Raise KinematicsError for a pose outside the model's domain."""
+    q = q_all.tolist()
+    beta = q[4]
+    if abs(math.cos(beta)) < EULER_LIMIT:
+        raise KinematicsError(
+            f"Euler singularity: pitch beta = {beta:.6f} rad is at +-pi/2 (the snake stands "
+            "vertically), outside the swimming envelope of the floating-base coordinates"
+        )
+    for j, (l1, l2) in enumerate(zip(q[6::2], q[7::2], strict=True)):
+        phi = (l1 - l2) / (2.0 * params.radius)
+        if abs(phi) > MAX_BEND:
+            raise KinematicsError(
+                f"module {j + 1} bends by {phi:.3f} rad, beyond the modal series' validity "
+                f"range |phi| <= {MAX_BEND} rad"
+            )
+        if params.rest_length + 0.5 * (l1 + l2) <= 0.0:
+            raise KinematicsError(f"module {j + 1} has non-positive length")
 
 
 class SnakeKinematics:
     """Kinematics of the slices at fixed global xi values, for one robot.
 
-    The module-frame (local) shape functions of every slice and of every module tip are
-    evaluated in one vectorised pass; the tips are then chained into the module base frames
-    (a loop over the n modules, never over points), and all slices are composed with their
-    module's base frame at once.
-
     Args:
         params: the robot.
         xi: global xi values in [0, n] of the slices to evaluate.
-        terms: number of terms of the modal series.
+        terms: number of powers of theta in the modal series.
     """
 
     def __init__(
         self, params: SnakeParams, xi: np.ndarray, terms: int = DEFAULT_SERIES_TERMS
     ) -> None:
         self.params = params
-        self.n = params.n_modules
+        n = self.n = params.n_modules
         self.ndof = params.n_dof
         self.xi = np.asarray(xi, float).reshape(-1)
         self.terms = terms
-        module, local = split_global_xi(self.xi, self.n)
-        self.n_slices = self.xi.size
+        module, local = split_global_xi(self.xi, n)
+        S = self.n_slices = self.xi.size
         # Entries: the slices, then the n module tips (local xi = 1).
-        self._mod = np.concatenate([module, np.arange(self.n)])
-        self._xi = np.concatenate([local, np.ones(self.n)])
-        # One-hot selectors of each slice's own two columns, for the module's own Jacobian part.
-        cols = 6 + 2 * module
-        self._own = np.zeros((self.n_slices, self.ndof, 2))
-        self._own[np.arange(self.n_slices), cols, 0] = 1.0
-        self._own[np.arange(self.n_slices), cols + 1, 1] = 1.0
-        self._own_pm = self._own[:, :, 0] - self._own[:, :, 1]
-        self._coeffs = _series_coefficients(terms)
+        self._mod = np.concatenate([module, np.arange(n)])
+        self._xi = np.concatenate([local, np.ones(n)])
+        self._coeffs = series_coefficients(terms)
+        inv2r = 1.0 / (2.0 * params.radius)
+        self._dphi = np.array([inv2r, -inv2r])  # d phi_j / d (l_j1, l_j2)
+        j = np.arange(n)
+        self._lower = (j[None, :] < module[:, None])[:, :, None]  # modules before the slice's
+        self._own = (j[None, :] == module[:, None])[:, :, None]
+        # d Theta / d l is constant: dphi on every module below, xi dphi on the slice's own.
+        lower_f = self._lower[:, :, 0].astype(float)
+        own_xi = self._own[:, :, 0] * local[:, None]
+        self._dtheta = ((lower_f + own_xi)[:, :, None] * self._dphi).reshape(S, 2 * n)
 
     def evaluate(self, q_all: np.ndarray, qd_all: np.ndarray | None = None) -> SliceState:
         """World kinematics of all slices at Q (and Q', for velocities and bias accelerations)."""
         p = self.params
         q_all = np.asarray(q_all, float)
-        n, ndof, r = self.n, self.ndof, p.radius
-        alpha, beta, gamma = (float(v) for v in q_all[3:6])
-        if abs(math.cos(beta)) < EULER_LIMIT:
-            raise KinematicsError(
-                f"Euler singularity: pitch beta = {beta:.6f} rad is at +-pi/2 (the snake stands "
-                "vertically), outside the swimming envelope of the floating-base coordinates"
-            )
+        check_pose(q_all, p)
+        n, S = self.n, self.n_slices
+        inv2r = self._dphi[0]
         l1, l2 = q_all[6::2], q_all[7::2]
         length = p.rest_length + 0.5 * (l1 + l2)
-        phi = (l1 - l2) / (2.0 * r)
-        if np.any(np.abs(phi) > MAX_BEND):
-            j = int(np.argmax(np.abs(phi)))
-            raise KinematicsError(
-                f"module {j + 1} bends by {phi[j]:.3f} rad, beyond the modal series' validity "
-                f"range |phi| <= {MAX_BEND} rad"
-            )
-        if np.any(length <= 0.0):
-            j = int(np.argmin(length))
-            raise KinematicsError(f"module {j + 1} has non-positive length {length[j]:.4g} m")
-        with_vel = qd_all is not None
-        inv2r = 1.0 / (2.0 * r)
+        phi = (l1 - l2) * inv2r
 
-        # -- local shape functions of all entries, in their module's base frame ------------------
+        # -- module-plane shape functions of all entries (slices and tips), complex x + i z ------
         mod, xi = self._mod, self._xi
         th = xi * phi[mod]
-        f = _modal_eval(th, self._coeffs)
-        shapes = (f.T @ _SHAPE_MAP).reshape(-1, 3, 3)
-        g, dg, ddg = shapes[:, 0], shapes[:, 1], shapes[:, 2]
-        lp = length[mod] * xi
-        p_loc = lp[:, None] * g
-        dp_dl = xi[:, None] * g  # d p / d L
-        dp_dphi = (lp * xi)[:, None] * dg  # d p / d phi
-        dp1 = 0.5 * dp_dl + inv2r * dp_dphi  # d p / d l_j1
-        dp2 = 0.5 * dp_dl - inv2r * dp_dphi  # d p / d l_j2
-        rloc = _R_CONST + (1.0 - th * f[0])[:, None, None] * _R_COS + (th * f[1])[:, None, None] * _R_SIN
+        f = _powers(th, self.terms) @ self._coeffs  # E, E', E''
+        ie, ide = 1j * f[:, 0], 1j * f[:, 1]
+        lx = length[mod] * xi
+        pos = lx * ie  # p(xi)
+        dp_dl = xi * ie  # d p / d L
+        dp_dphi = lx * xi * ide  # d p / d phi
+        dp = np.stack((0.5 * dp_dl + inv2r * dp_dphi, 0.5 * dp_dl - inv2r * dp_dphi), -1)
+        turn = 1.0 + th * ie  # e^{i theta} = 1 + i theta E
+
+        # -- chain of module frames in the base plane: cumulative products and sums ---------------
+        frame = np.ones(n, complex)  # e^{i Phi_m}, Phi_m = bend of all modules below m
+        frame[1:] = np.cumprod(turn[S:])[:-1]
+        origin = np.zeros(n + 1, complex)
+        origin[1:] = np.cumsum(frame * pos[S:])
+        ms = mod[:S]
+        fs = frame[ms]
+        X = origin[ms] + fs * pos[:S]
+        eth = fs * turn[:S]
+        # d X / d l_jk: own module: rotated shape derivative; modules below: their tip moves and
+        # everything beyond it turns about it.
+        below = (frame[:, None] * dp[S:])[None] + 1j * self._dphi * (X[:, None] - origin[None, 1:])[
+            :, :, None
+        ]
+        dX = np.where(self._lower, below, 0.0) + self._own * (fs[:, None] * dp[:S])[:, None, :]
+        dX = dX.reshape(S, 2 * n)
+
+        # -- into the world: Re(Z (ex - i ez)) maps a plane vector Z = x + i z to world ------------
+        alpha, beta, gamma = q_all[3:6].tolist()
+        rb = euler_rotation(alpha, beta, gamma)
+        ey = rb[:, 1]
+        with_vel = qd_all is not None
         if with_vel:
             qd_all = np.asarray(qd_all, float)
+            qd_int = qd_all[6:]
             ld1, ld2 = qd_all[6::2], qd_all[7::2]
             lengthd = 0.5 * (ld1 + ld2)
             phid = (ld1 - ld2) * inv2r
-            lde, phide = lengthd[mod], phid[mod]
-            pd = dp_dl * lde[:, None] + dp_dphi * phide[:, None]
-            pdd = (2.0 * lde * phide * xi * xi)[:, None] * dg + (phide * phide * lp * xi * xi)[:, None] * ddg
-
-        # -- the floating base and the chain of module base frames -------------------------------
-        ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
-        o = q_all[0:3].copy()
-        rot = euler_rotation(alpha, beta, gamma)
-        jv = np.zeros((ndof, 3))
-        jv[0:3] = np.eye(3)
-        jw = np.zeros((ndof, 3))
-        jw[3] = (0.0, 0.0, 1.0)
-        jw[4] = (-sa, ca, 0.0)  # Rz(alpha) ey
-        jw[5] = (ca * cb, sa * cb, -sb)  # Rz(alpha) Ry(beta) ex
-        frames_o = np.empty((n, 3))
-        frames_r = np.empty((n, 3, 3))
-        frames_jv = np.empty((n, ndof, 3))
-        frames_jw = np.empty((n, ndof, 3))
-        if with_vel:
-            ad, bd, gd = qd_all[3:6]
-            w = jw[3:6].T @ qd_all[3:6]
-            acc = np.zeros(3)
-            # d/dt of the Euler axes: a4' = alpha' ez x a4, a5' = (alpha' ez + beta' a4) x a5.
-            w_a = np.array([0.0, 0.0, ad])
-            al = bd * (EPS @ w_a) @ jw[4] + gd * (EPS @ (w_a + bd * jw[4])) @ jw[5]
-            frames_w = np.empty((n, 3))
-            frames_a = np.empty((n, 3))
-            frames_al = np.empty((n, 3))
-            frames_sw = np.empty((n, 3, 3))
-        s0 = self.n_slices
-        for m in range(n):
-            frames_o[m], frames_r[m], frames_jv[m], frames_jw[m] = o, rot, jv, jw
-            tip = s0 + m
-            rp = rot @ p_loc[tip]
-            col = 6 + 2 * m
-            jv = jv + jw @ (EPS @ rp)  # d(o + R p)/dQ: rotation of the frame moves the tip
-            jv[col] += rot @ dp1[tip]
-            jv[col + 1] += rot @ dp2[tip]
-            ax = -inv2r * rot[:, 1]
-            jw = jw.copy()
-            jw[col] += ax
-            jw[col + 1] -= ax
-            if with_vel:
-                frames_w[m], frames_a[m], frames_al[m] = w, acc, al
-                pdw = rot @ pd[tip]
-                wl = -phid[m] * rot[:, 1]
-                sw = EPS @ w
-                frames_sw[m] = sw
-                wrp = sw @ rp
-                acc = acc + (EPS @ al) @ rp + sw @ (wrp + 2.0 * pdw) + rot @ pdd[tip]
-                al = al + sw @ wl
-                w = w + wl
-            o = o + rp
-            rot = rot @ rloc[tip]
-
-        # -- all slices at once -------------------------------------------------------------------
-        ms = mod[:s0]
-        rot_s = frames_r[ms]
-        if with_vel:
-            world = rot_s @ np.stack((p_loc[:s0], dp1[:s0], dp2[:s0], pd[:s0], pdd[:s0]), -1)
+            frame_rate = np.zeros(n)
+            frame_rate[1:] = np.cumsum(phid)[:-1]
+            # d^2/dt^2 (e^{i Phi} p) with Q'' = 0 = e^{i Phi} (-Phi'^2 p + 2 i Phi' p' + p'').
+            lde, phide, fre = lengthd[mod], phid[mod], frame_rate[mod]
+            pdot = dp_dl * lde + dp_dphi * phide
+            pddot = xi * xi * phide * (2.0 * ide * lde + lx * (1j * f[:, 2]) * phide)
+            acc = np.concatenate([fs, frame]) * (-fre * fre * pos + 2j * fre * pdot + pddot)
+            acc_base = np.zeros(n, complex)
+            acc_base[1:] = np.cumsum(acc[S:])[:-1]
+            planar = np.concatenate(
+                [
+                    X[:, None],
+                    eth[:, None],
+                    1j * eth[:, None],
+                    dX,
+                    (dX @ qd_int)[:, None],
+                    (acc_base[ms] + acc[:S])[:, None],
+                ],
+                axis=1,
+            )
         else:
-            world = rot_s @ np.stack((p_loc[:s0], dp1[:s0], dp2[:s0]), -1)
-        rp = world[:, :, 0]
-        x = frames_o[ms] + rp
-        rs = rot_s @ rloc[:s0]
-        jw_o = frames_jw[ms]
-        skew_rp = (rp @ _EPS_FLAT).reshape(-1, 3, 3)
-        jv_s = frames_jv[ms] + jw_o @ skew_rp + self._own @ world[:, :, 1:3].transpose(0, 2, 1)
-        axis = -(xi[:s0] * inv2r)[:, None] * rot_s[:, :, 1]
-        jw_s = jw_o + self._own_pm[:, :, None] * axis[:, None, :]
+            planar = np.concatenate([X[:, None], eth[:, None], 1j * eth[:, None], dX], axis=1)
+        world = planar.view(np.float64).reshape(S, -1, 2) @ rb[:, 0:3:2].T
+        r_s = world[:, 0]
+        x = q_all[0:3] + r_s
+        rot = np.stack((world[:, 1], np.broadcast_to(ey, (S, 3)), world[:, 2]), axis=2)
+        ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+        axes = np.array([[0.0, 0.0, 1.0], [-sa, ca, 0.0], [ca * cb, sa * cb, -sb]])  # Euler axes
+        ndof = self.ndof
+        jv = np.empty((S, ndof, 3))
+        jv[:, 0:3] = _EYE3
+        # a_k x r = -skew(r) a_k: one product for the three Euler axes.
+        jv[:, 3:6] = -((r_s @ _EPS_FLAT).reshape(S, 3, 3) @ axes.T).transpose(0, 2, 1)
+        jv[:, 6:] = world[:, 3 : 3 + 2 * n]
+        jw = np.zeros((S, ndof, 3))
+        jw[:, 3:6] = axes
+        jw[:, 6:] = -self._dtheta[:, :, None] * ey
         if not with_vel:
-            return SliceState(x, rs, jv_s, jw_s)
-        v_s = qd_all @ jv_s
-        w_s = qd_all @ jw_s
-        pdw, pddw = world[:, :, 3], world[:, :, 4]
-        wl = -(xi[:s0] * phide[:s0])[:, None] * rot_s[:, :, 1]
-        c1 = -skew_rp @ np.stack((frames_w[ms], frames_al[ms]), -1)  # w x rp, al x rp
-        c2 = frames_sw[ms] @ np.stack((c1[:, :, 0] + 2.0 * pdw, wl), -1)
-        a_s = frames_a[ms] + c1[:, :, 1] + c2[:, :, 0] + pddw
-        al_s = frames_al[ms] + c2[:, :, 1]
-        return SliceState(x, rs, jv_s, jw_s, v_s, w_s, a_s, al_s)
+            return SliceState(x, rot, jv, jw)
+
+        # -- velocities and bias accelerations (Q'' = 0) ------------------------------------------
+        v = qd_all @ jv
+        w = qd_all @ jw
+        xd_w, xdd_w = world[:, -2], world[:, -1]
+        # Base angular velocity and its bias derivative (the Euler axes turn with alpha, beta).
+        ad, bd, gd = qd_all[3:6].tolist()
+        wb = axes.T @ qd_all[3:6]
+        # alb = bd (ad ez x a4) + gd ((ad ez + bd a4) x a5), written out.
+        a4, a5 = axes[1], axes[2]
+        u = np.array([bd * a4[0], bd * a4[1], ad])
+        alb = bd * ad * np.array([-a4[1], a4[0], 0.0]) + gd * np.array(
+            [u[1] * a5[2] - u[2] * a5[1], u[2] * a5[0] - u[0] * a5[2], u[0] * a5[1] - u[1] * a5[0]]
+        )
+        sw, sal = EPS @ wb, EPS @ alb
+        a = r_s @ (sal + sw @ sw).T + 2.0 * xd_w @ sw.T + xdd_w
+        al = alb - (self._dtheta @ qd_int)[:, None] * (sw @ ey)
+        return SliceState(x, rot, jv, jw, v, w, a, al)
 
 
 def ring_xi(params: SnakeParams, water: WaterParams) -> np.ndarray:

@@ -25,7 +25,9 @@ def check_range(
     """Raise a ValueError naming ``owner.name`` and its allowed range if ``value`` is outside it."""
     lo = "-inf" if low is None else f"{low:g}"
     hi = "inf" if high is None else f"{high:g}"
-    allowed = f"{'(' if low_open or low is None else '['}{lo}, {hi}{')' if high_open or high is None else ']'}"
+    left = "(" if low_open or low is None else "["
+    right = ")" if high_open or high is None else "]"
+    allowed = f"{left}{lo}, {hi}{right}"
     kind = "an integer" if integer else "a finite number"
     if integer:
         if isinstance(value, bool) or not isinstance(value, int):

@@ -46,7 +46,8 @@ class Scenario:
             value = tuple(float(v) for v in getattr(self, name)) or (0.0,) * n
             if len(value) != n:
                 raise ValueError(
-                    f"Scenario.{name} must have {n} values (6 base + 2 per module), got {len(value)}"
+                    f"Scenario.{name} must have {n} values (6 base + 2 per module), "
+                    f"got {len(value)}"
                 )
             if not all(math.isfinite(v) for v in value):
                 raise ValueError(f"Scenario.{name} must be finite, got {value}")
@@ -55,9 +56,13 @@ class Scenario:
             np.asarray(self.q0[6::2]) + np.asarray(self.q0[7::2])
         )
         if np.any(length <= 0):
-            raise ValueError("Scenario.q0 gives a module of non-positive length (l_j1 + l_j2 > -2 L0 needed)")
+            raise ValueError(
+                "Scenario.q0 gives a module of non-positive length (l_j1 + l_j2 > -2 L0 needed)"
+            )
         if abs(math.cos(self.q0[4])) < 1e-3:
-            raise ValueError("Scenario.q0 pitch beta must stay away from +-pi/2 (Euler singularity)")
+            raise ValueError(
+                "Scenario.q0 pitch beta must stay away from +-pi/2 (Euler singularity)"
+            )
         self.gait.validate(self.params.n_modules, self.params.max_pressure, self.duration)
 
     @property
@@ -125,12 +130,20 @@ def gait_scenario(
     return Scenario(name, params, water, gait, duration, tuple(q0))
 
 
-def gait1(params: SnakeParams | None = None, water: WaterParams | None = None, duration: float | None = None) -> Scenario:
+def gait1(
+    params: SnakeParams | None = None,
+    water: WaterParams | None = None,
+    duration: float | None = None,
+) -> Scenario:
     """The paper's gait 1 (delta = pi/8) for 3 periods (~37.7 s) by default."""
     return gait_scenario("gait1", GAIT1, params, water, duration)
 
 
-def gait2(params: SnakeParams | None = None, water: WaterParams | None = None, duration: float | None = None) -> Scenario:
+def gait2(
+    params: SnakeParams | None = None,
+    water: WaterParams | None = None,
+    duration: float | None = None,
+) -> Scenario:
     """The paper's gait 2 (delta = pi/3) for 3 periods (~37.7 s) by default."""
     return gait_scenario("gait2", GAIT2, params, water, duration)
 

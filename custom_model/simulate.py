@@ -57,7 +57,10 @@ class SolverOptions:
             if not (isinstance(v, (int, float)) and 0 < v < 1):
                 raise ValueError(f"SolverOptions.{name} must be in (0, 1), got {v!r}")
         if not (isinstance(self.series_terms, int) and 4 <= self.series_terms <= 30):
-            raise ValueError(f"SolverOptions.series_terms must be an integer in [4, 30], got {self.series_terms!r}")
+            raise ValueError(
+                "SolverOptions.series_terms must be an integer in [4, 30], "
+                f"got {self.series_terms!r}"
+            )
         if not self.max_step > 0:
             raise ValueError(f"SolverOptions.max_step must be > 0, got {self.max_step!r}")
 
@@ -71,8 +74,13 @@ class _Progress:
         if enabled:
             from tqdm.auto import tqdm
 
-            self.bar = tqdm(total=round(duration, 3), unit="sim s", desc=label, leave=False,
-                            bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s [{elapsed}<{remaining}]")
+            self.bar = tqdm(
+                total=round(duration, 3),
+                unit="sim s",
+                desc=label,
+                leave=False,
+                bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s [{elapsed}<{remaining}]",
+            )
 
     def update(self, t: float) -> None:
         if self.bar is not None and t > self.shown + 0.01:
@@ -90,7 +98,9 @@ class ReferenceModel:
     def __init__(self, scenario: Scenario, options: SolverOptions | None = None) -> None:
         self.scenario = scenario
         self.options = options or SolverOptions()
-        self.dyn = SnakeDynamics(scenario.params, scenario.water, self.options.n_quad, self.options.series_terms)
+        self.dyn = SnakeDynamics(
+            scenario.params, scenario.water, self.options.n_quad, self.options.series_terms
+        )
         self.n = scenario.params.n_dof
         self.nfev = 0
         self.njev = 0
@@ -198,6 +208,15 @@ def integrate(
     kwargs = {}
     if opt.method in ("BDF", "Radau") and opt.analytic_jacobian:
         kwargs["jac"] = model.jacobian
+    # The pitch beta crossing +-pi/2 (cos beta changing sign) is the Euler singularity; a step
+    # can jump over the narrow band the right-hand side checks, so it is also an event.
+    side = math.copysign(1.0, math.cos(y0[4]))
+
+    def singularity(t: float, y: np.ndarray) -> float:
+        return side * math.cos(y[4])
+
+    singularity.terminal = True
+    singularity.direction = -1
     start = time.perf_counter()
     try:
         sol = solve_ivp(
@@ -209,11 +228,19 @@ def integrate(
             rtol=opt.rtol,
             atol=opt.atol,
             max_step=opt.max_step,
+            events=singularity,
             **kwargs,
         )
     finally:
         bar.close()
     wall = time.perf_counter() - start
+    if sol.status == 1:
+        t_hit = float(sol.t_events[0][0])
+        raise SimulationError(
+            "Euler singularity: the pitch beta reached +-pi/2 (the snake stands vertically), "
+            "outside the swimming envelope of the floating-base coordinates",
+            t_hit,
+        )
     if sol.status != 0:
         t_fail = float(sol.t[-1]) if sol.t.size else 0.0
         raise SimulationError(f"{opt.method} stopped: {sol.message}", t_fail)

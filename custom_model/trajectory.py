@@ -57,7 +57,9 @@ class Trajectory:
 
     def __post_init__(self) -> None:
         if self.backend not in ("reference", "mujoco"):
-            raise ValueError(f"Trajectory.backend must be 'reference' or 'mujoco', got {self.backend!r}")
+            raise ValueError(
+                f"Trajectory.backend must be 'reference' or 'mujoco', got {self.backend!r}"
+            )
         n_t = len(self.t)
         for name in ARRAY_FIELDS:
             a = np.asarray(getattr(self, name))
@@ -121,7 +123,9 @@ class Trajectory:
             path = path.with_suffix(".npz")
         path.parent.mkdir(parents=True, exist_ok=True)
         arrays = {name: getattr(self, name) for name in ARRAY_FIELDS}
-        meta = json.dumps({"backend": self.backend, "metadata": self.metadata}, default=_json_default)
+        meta = json.dumps(
+            {"backend": self.backend, "metadata": self.metadata}, default=_json_default
+        )
         fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
         os.close(fd)
         try:

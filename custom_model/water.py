@@ -73,7 +73,8 @@ class PointsWater:
         speed = np.sqrt(np.einsum("ij,ij->i", v, v))
         safe = np.where(speed > 0.0, speed, 1.0)
         dfdv = -self.drag_gain * (
-            speed[:, None, None] * np.eye(3)[None] + v[:, :, None] * v[:, None, :] / safe[:, None, None]
+            speed[:, None, None] * np.eye(3)[None]
+            + v[:, :, None] * v[:, None, :] / safe[:, None, None]
         )
         dfdx = np.zeros((n, 3, 3))
         support = -w.support_stiffness * (x[:, 2] - w.surface_z) - w.support_damping * v[:, 2]
