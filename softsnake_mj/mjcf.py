@@ -1,0 +1,678 @@
+"""Generate the MJCF of the snake from the reference's parameter dataclasses.
+
+Discretisation (N = ``links_per_module``, h = L0 / (2 N))
+-------------------------------------------------------
+Every module is cut into N arc steps of rest length 2h. The chain is the *tangent polygon* of
+the modules' arcs: body k (k = 0 .. nN) sits at the arc node xi_k = k / N (global), its frame is
+the slice frame there (z the neutral axis, x toward actuator 1, y the bending axis), and the
+joint between bodies k-1 and k lies half-way between the nodes. That joint is a slide along the
+parent's z (the step's extension s_k) followed by a hinge about -y through the half-way point
+(angle theta_k, positive bends away from actuator 1 as SPEC 2). So the bend of a module is
+split evenly over its N hinges (theta = phi / N), the hinges nearest a module boundary are half
+a step from it, and the link straddling a boundary is half of each module: its frame *is* the
+module tip frame. Unlike a chord (inscribed) polygon, every joint belongs to exactly one
+module, so each module's two tendons cross exactly its own N joints and nothing is left
+unactuated at the boundaries; and the tail body frame is the reference base frame T_b itself.
+
+Map between reference coordinates and joints, per module (phi, L = L0 + mean extension):
+    theta = phi / N,   S = 2 h + s = (L / N) tan(theta / 2) / (theta / 2),
+the tangent-polygon step of an arc of length L / N and angle theta; inverted exactly by
+:func:`reference_from_qpos`.
+
+Actuators: two spatial tendons per module through sites at (+-r, 0, 0) on its N + 1 node
+bodies (the straight length is 2hN = L0), stiffness K, damping eta, springlength L0, and one
+``general`` actuator per tendon with force k_p * ctrl, ctrl = pressure [bar] in
+[0, max_pressure]; a positive tendon force lengthens the tendon.
+
+Rest shape and its discretisation error: a constant pressure is balanced with zero tendon
+tension, so each tendon settles at exactly L0 + k_p P / K. The site-to-site chord across one
+joint is d = sqrt(((S cos(theta/2) +- 2 r sin(theta/2))^2 + s^2 sin^2(theta/2)), so with equal
+joints the bend and arc length the chain reaches are (to O(s^2 theta^2 / S^2))
+    phi_mj = 2 N asin(phi / (2 N)) = phi (1 + phi^2 / (24 N^2) + ...),
+    L_mj = (L0 + l) (theta/2) / sin(theta/2) = (L0 + l) (1 + theta^2 / 24 + ...),
+chords of the actuators' arcs being shorter than the arcs. :func:`rest_shape_prediction`
+solves the chord equations exactly; ``tests/softsnake_mj`` checks both.
+
+Mass: the thin-disc distribution of SPEC 3 lumped per link: a body carries the mass of its arc
+step (m / N; m / (2N) for the half links at tail and head) spread uniformly over the step, so
+its inertia about its centre is M (r^2/4 + len^2/12) across and M r^2 / 2 along the axis.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from custom_model.kinematics import R0, euler_from_rotation, euler_rotation, ring_sigma, ring_xi
+from custom_model.params import SnakeParams, WaterParams
+
+from .options import MjcfOptions
+from .water import native_coefficients
+
+MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+SKIN_SPHERE_RADIUS = 5e-4  # m: contact spheres of the native support (only their centres matter)
+EQUALITY_TIMECONST = 5  # equality solref time constant, in steps
+SAFETY = 0.5  # fraction of the linear stability limit used as the step (nonlinear margin)
+
+
+@dataclass(frozen=True)
+class ChainGeometry:
+    """Bodies, joints and skin interpolation of one discretisation.
+
+    Attributes:
+        n, N: modules and links per module; nb = n N + 1 bodies.
+        h: half the rest step length L0 / (2 N) [m].
+        mass, com, inertia: per body [kg], [m] along z, [kg m^2] (diagonal).
+        ring_body, ring_frac: the rings' node interval k .. k+1 and fraction f in [0, 1).
+    """
+
+    n: int
+    N: int
+    h: float
+    radius: float
+    mass: np.ndarray
+    com: np.ndarray
+    inertia: np.ndarray
+    ring_body: np.ndarray
+    ring_frac: np.ndarray
+    sigma: np.ndarray
+
+    @property
+    def nb(self) -> int:
+        return self.n * self.N + 1
+
+    @property
+    def n_joints(self) -> int:
+        return self.n * self.N
+
+    def slide_qpos(self) -> np.ndarray:
+        """qpos addresses of the slides (joint k = 1 .. nN); hinges follow each slide."""
+        return 7 + 2 * np.arange(self.n_joints)
+
+    def hinge_qpos(self) -> np.ndarray:
+        return 8 + 2 * np.arange(self.n_joints)
+
+
+def chain_geometry(params: SnakeParams, water: WaterParams, links_per_module: int) -> ChainGeometry:
+    """The tangent-polygon chain of ``params`` (see the module docstring)."""
+    n, N = params.n_modules, links_per_module
+    h = params.rest_length / (2 * N)
+    nb = n * N + 1
+    step_mass = params.module_mass / N
+    mass = np.full(nb, step_mass)
+    mass[[0, -1]] = 0.5 * step_mass
+    length = np.full(nb, 2 * h)
+    length[[0, -1]] = h
+    com = np.zeros(nb)
+    com[0], com[-1] = 0.5 * h, -0.5 * h
+    r2 = params.radius**2
+    across = mass * (r2 / 4 + length**2 / 12)
+    inertia = np.stack([across, across, mass * r2 / 2], axis=1)
+    g = ring_xi(params, water) * N  # ring positions in node units
+    k = np.minimum(np.floor(g + 1e-9).astype(int), nb - 2)
+    f = np.clip(g - k, 0.0, 1.0)
+    return ChainGeometry(n, N, h, params.radius, mass, com, inertia, k, f, ring_sigma(water))
+
+
+# -- coordinates -----------------------------------------------------------------------------
+
+
+def _tanc(x: np.ndarray) -> np.ndarray:
+    """tan(x) / x, with its Taylor series near 0 (no 0/0)."""
+    x = np.asarray(x, float)
+    small = np.abs(x) < 1e-4
+    safe = np.where(small, 1.0, x)
+    return np.where(small, 1.0 + x * x / 3.0, np.tan(safe) / safe)
+
+
+def qpos_from_reference(
+    q: np.ndarray, params: SnakeParams, links_per_module: int = MjcfOptions().links_per_module
+) -> np.ndarray:
+    """MuJoCo qpos of the reference coordinates Q (SPEC 2) for the tangent-polygon chain.
+
+    Free joint: base position and quat(R_b), R_b = Rz(alpha) Ry(beta) Rx(gamma) R0. Module j
+    (bend phi_j, length L_j): every hinge theta = phi_j / N and every slide
+    s = (L_j / N) tan(theta/2) / (theta/2) - L0 / N.
+    """
+    q = np.asarray(q, float)
+    n, N = params.n_modules, links_per_module
+    if q.shape != (params.n_dof,):
+        raise ValueError(f"q must have {params.n_dof} values, got shape {q.shape}")
+    l1, l2 = q[6::2], q[7::2]
+    phi = (l1 - l2) / (2 * params.radius)
+    length = params.rest_length + 0.5 * (l1 + l2)
+    theta = phi / N
+    step = length / N * _tanc(theta / 2)
+    qpos = np.empty(7 + 2 * n * N)
+    qpos[0:3] = q[0:3]
+    quat = np.empty(4)
+    mujoco.mju_mat2Quat(quat, euler_rotation(*q[3:6]).reshape(-1))
+    qpos[3:7] = quat
+    qpos[7::2] = np.repeat(step - params.rest_length / N, N)
+    qpos[8::2] = np.repeat(theta, N)
+    return qpos
+
+
+def qvel_from_reference(
+    q: np.ndarray,
+    qd: np.ndarray,
+    params: SnakeParams,
+    links_per_module: int = MjcfOptions().links_per_module,
+) -> np.ndarray:
+    """MuJoCo qvel of the reference rates Q' at Q.
+
+    Free joint: world linear velocity of the base and its angular velocity in the base frame
+    (MuJoCo's convention), from the Euler rates; joints: the derivative of
+    :func:`qpos_from_reference` (central difference, error ~1e-10 relative).
+    """
+    q, qd = np.asarray(q, float), np.asarray(qd, float)
+    N = links_per_module
+    qvel = np.zeros(6 + 2 * params.n_modules * N)
+    qvel[0:3] = qd[0:3]
+    a, b = q[3], q[4]
+    axes = np.array(
+        [
+            [0.0, 0.0, 1.0],
+            [-math.sin(a), math.cos(a), 0.0],
+            [math.cos(a) * math.cos(b), math.sin(a) * math.cos(b), -math.sin(b)],
+        ]
+    )
+    w_world = axes.T @ qd[3:6]
+    qvel[3:6] = euler_rotation(*q[3:6]).T @ w_world
+    eps = 1e-6 * max(1.0, float(np.abs(qd).max()))
+    hi = qpos_from_reference(q + eps * qd / max(np.abs(qd).max(), 1e-300), params, N)
+    lo = qpos_from_reference(q - eps * qd / max(np.abs(qd).max(), 1e-300), params, N)
+    scale = max(np.abs(qd).max(), 1e-300)
+    qvel[6:] = (hi[7:] - lo[7:]) / (2 * eps) * scale
+    return qvel
+
+
+def reference_from_qpos(
+    qpos: np.ndarray, params: SnakeParams, links_per_module: int = MjcfOptions().links_per_module
+) -> np.ndarray:
+    """Reference coordinates Q of a chain state: the inverse of :func:`qpos_from_reference`.
+
+    Per module phi = sum theta_k and L = sum S_k (theta_k/2) / tan(theta_k/2) (the arc length
+    whose tangent polygon the steps are); exact for equal joints, a consistent mean otherwise.
+    """
+    qpos = np.asarray(qpos, float)
+    n, N = params.n_modules, links_per_module
+    theta = qpos[8::2].reshape(n, N)
+    step = qpos[7::2].reshape(n, N) + params.rest_length / N
+    phi = theta.sum(axis=1)
+    length = (step / _tanc(theta / 2)).sum(axis=1)
+    rot = np.empty(9)
+    mujoco.mju_quat2Mat(rot, qpos[3:7] / np.linalg.norm(qpos[3:7]))
+    q = np.empty(params.n_dof)
+    q[0:3] = qpos[0:3]
+    q[3:6] = euler_from_rotation(rot.reshape(3, 3))
+    ext = length - params.rest_length
+    q[6::2] = ext + params.radius * phi
+    q[7::2] = ext - params.radius * phi
+    return q
+
+
+def rest_shape_prediction(
+    params: SnakeParams, pressures: np.ndarray, links_per_module: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Bend phi [rad] and extension [m] per module the equality-coupled chain must rest at.
+
+    Solves N d_k(theta, s) = L0 + k_p P_k / K for both actuators of each module (Newton on
+    the exact chord lengths of the module docstring) and maps (theta, s) through
+    :func:`reference_from_qpos`'s definitions.
+    """
+    p = np.asarray(pressures, float)
+    n, N, r = params.n_modules, links_per_module, params.radius
+    target = (params.rest_length + params.pressure_gain * p / params.stiffness).reshape(n, 2) / N
+    a = params.rest_length / N
+    phi_out, ext_out = np.empty(n), np.empty(n)
+
+    def chords(x: np.ndarray) -> np.ndarray:
+        th, s = x
+        S = a + s
+        c, sn = math.cos(th / 2), math.sin(th / 2)
+        return np.array(
+            [math.hypot(S * c + 2 * r * sn, s * sn), math.hypot(S * c - 2 * r * sn, s * sn)]
+        )
+
+    for j in range(n):
+        t1, t2 = target[j]
+        x = np.array([(t1 - t2) / (2 * r), 0.5 * (t1 + t2) - a])
+        for _ in range(50):
+            res = chords(x) - target[j]
+            jac = np.empty((2, 2))
+            for i in range(2):
+                dx = np.zeros(2)
+                dx[i] = 1e-7
+                jac[:, i] = (chords(x + dx) - chords(x - dx)) / 2e-7
+            x = x - np.linalg.solve(jac, res)
+            if np.abs(res).max() < 1e-14:
+                break
+        th, s = x
+        phi_out[j] = N * th
+        ext_out[j] = N * (a + s) / float(_tanc(th / 2)) - params.rest_length
+    return phi_out, ext_out
+
+
+# -- XML ---------------------------------------------------------------------------------------
+
+
+def _f(x: float) -> str:
+    return f"{float(x):.12g}"
+
+
+def _v(*xs: float) -> str:
+    return " ".join(_f(x) for x in xs)
+
+
+def _quat(rot: np.ndarray) -> np.ndarray:
+    out = np.empty(4)
+    mujoco.mju_mat2Quat(out, np.asarray(rot, float).reshape(-1))
+    return out
+
+
+def _skin_local(geo: ChainGeometry) -> tuple[np.ndarray, np.ndarray]:
+    """Each skin point's nearest node body and its straight-pose offset in that body [m]."""
+    ring_pos = geo.ring_body + geo.ring_frac  # node units
+    body = np.clip(np.rint(ring_pos).astype(int), 0, geo.nb - 1)
+    dz = (ring_pos - body) * 2 * geo.h
+    cs, sn = np.cos(geo.sigma), np.sin(geo.sigma)
+    local = np.stack(
+        [
+            np.broadcast_to(geo.radius * cs, (body.size, cs.size)),
+            np.broadcast_to(geo.radius * sn, (body.size, cs.size)),
+            np.broadcast_to(dz[:, None], (body.size, cs.size)),
+        ],
+        axis=-1,
+    )
+    return np.repeat(body, cs.size), local.reshape(-1, 3)
+
+
+def _build_tree(
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions,
+    timestep: float,
+    contact_solref: np.ndarray | None,
+) -> ET.Element:
+    geo = chain_geometry(params, water, options.links_per_module)
+    n, N, h, r = geo.n, geo.N, geo.h, params.radius
+    water_on = options.water != "none" and water.model != "none"
+    native = water_on and options.water == "native"
+    root = ET.Element("mujoco", model=f"soft_snake_{n}x{N}_{options.water}_{options.coupling}")
+    ET.SubElement(root, "compiler", angle="radian", autolimits="true")
+    opt = ET.SubElement(
+        root,
+        "option",
+        timestep=_f(timestep),
+        integrator=options.integrator,
+        gravity=_v(0, 0, -params.gravity),
+    )
+    coef = native_coefficients(water)
+    if native:
+        opt.set("density", _f(water.density))
+        opt.set("viscosity", "0")
+    ET.SubElement(root, "size", memory="8M")
+    vis = ET.SubElement(root, "visual")
+    ET.SubElement(vis, "global", offwidth="1280", offheight="720")
+    asset = ET.SubElement(root, "asset")
+    ET.SubElement(asset, "material", name="skin", rgba="0.85 0.45 0.2 1")
+    ET.SubElement(asset, "material", name="water", rgba="0.2 0.45 0.8 0.35")
+    world = ET.SubElement(root, "worldbody")
+    ET.SubElement(world, "light", pos="0 0 3", dir="0 0 -1", directional="true")
+    surface = ET.SubElement(
+        world,
+        "geom",
+        name="water_surface",
+        type="plane",
+        size="5 5 0.1",
+        pos=_v(0, 0, water.surface_z - (SKIN_SPHERE_RADIUS if native else 0.0)),
+        material="water",
+        group="3",
+    )
+    if native:
+        # Collides with the skin spheres only; solmix 0 hands the contact parameters to them.
+        surface.set("contype", "1")
+        surface.set("conaffinity", "0")
+        surface.set("solmix", "0")
+        surface.set("condim", "1")
+    else:
+        surface.set("contype", "0")
+        surface.set("conaffinity", "0")
+    ET.SubElement(world, "camera", name="side", pos="0.22 -1.2 0.45", xyaxes="1 0 0 0 0.35 1")
+    ET.SubElement(world, "camera", name="top", pos="0.22 0 1.3", xyaxes="1 0 0 0 1 0")
+
+    skin_body, skin_local = _skin_local(geo)
+    n_sigma = geo.sigma.size
+    bottom = np.argsort(np.sin(geo.sigma))[:2]  # the two lowest rows: the floating keel
+    parent = world
+    bodies = []
+    for k in range(geo.nb):
+        attrs = {"name": f"link{k}"}
+        if k == 0:
+            attrs["pos"] = _v(0, 0, 0)
+            attrs["quat"] = _v(*_quat(R0))
+        else:
+            attrs["pos"] = _v(0, 0, 2 * h)
+        body = ET.SubElement(parent, "body", **attrs)
+        bodies.append(body)
+        if k == 0:
+            ET.SubElement(body, "freejoint", name="base")
+        else:
+            ET.SubElement(body, "joint", name=f"slide{k}", type="slide", axis="0 0 1")
+            ET.SubElement(
+                body, "joint", name=f"hinge{k}", type="hinge", axis="0 -1 0", pos=_v(0, 0, -h)
+            )
+        ET.SubElement(
+            body,
+            "inertial",
+            pos=_v(0, 0, geo.com[k]),
+            mass=_f(geo.mass[k]),
+            diaginertia=_v(*geo.inertia[k]),
+        )
+        z0 = 0.0 if k == 0 else -h
+        z1 = 0.0 if k == geo.nb - 1 else h
+        ET.SubElement(
+            body,
+            "geom",
+            name=f"capsule{k}",
+            type="capsule",
+            fromto=_v(0, 0, z0, 0, 0, z1),
+            size=_f(r),
+            material="skin",
+            contype="0",
+            conaffinity="0",
+            group="1",
+            mass="0",
+        )
+        ET.SubElement(body, "site", name=f"act1_{k}", pos=_v(r, 0, 0), size="0.002")
+        ET.SubElement(body, "site", name=f"act2_{k}", pos=_v(-r, 0, 0), size="0.002")
+        for i in np.flatnonzero(skin_body == k):
+            ET.SubElement(
+                body,
+                "site",
+                name=f"skin{i}",
+                pos=_v(*skin_local[i]),
+                size="0.0015",
+                group="2",
+                rgba="0.9 0.9 0.9 1",
+            )
+            if not native:
+                continue
+            sphere = ET.SubElement(
+                body,
+                "geom",
+                name=f"support{i}",
+                type="sphere",
+                size=_f(SKIN_SPHERE_RADIUS),
+                pos=_v(*skin_local[i]),
+                contype="0",
+                conaffinity="1",
+                condim="1",
+                group="4",
+                mass="0",
+                solimp=_v(coef.impedance, coef.impedance, 0.001, 0.5, 2),
+            )
+            if contact_solref is not None:
+                sphere.set("solref", _v(*contact_solref[k]))
+            if i % n_sigma in bottom:
+                ET.SubElement(
+                    body,
+                    "geom",
+                    name=f"drag{i}",
+                    type="sphere",
+                    size=_f(coef.drag_sphere_radius),
+                    pos=_v(*skin_local[i]),
+                    contype="0",
+                    conaffinity="0",
+                    group="5",
+                    mass="0",
+                    fluidshape="ellipsoid",
+                    fluidcoef=_v(coef.blunt_drag, 0, 0, 0, 0),
+                )
+        parent = body
+
+    tendons = ET.SubElement(root, "tendon")
+    for j in range(n):
+        for a in (1, 2):
+            ten = ET.SubElement(
+                tendons,
+                "spatial",
+                name=f"actuator{j + 1}{a}",
+                stiffness=_f(params.stiffness),
+                damping=_f(params.damping),
+                springlength=_f(params.rest_length),
+                width="0.002",
+            )
+            for k in range(j * N, (j + 1) * N + 1):
+                ET.SubElement(ten, "site", site=f"act{a}_{k}")
+    act = ET.SubElement(root, "actuator")
+    for j in range(n):
+        for a in (1, 2):
+            ET.SubElement(
+                act,
+                "general",
+                name=f"pressure{j + 1}{a}",
+                tendon=f"actuator{j + 1}{a}",
+                gainprm=_f(params.pressure_gain),
+                ctrlrange=_v(0, params.max_pressure),
+            )
+    if options.coupling == "equality":
+        # Time constant EQUALITY_TIMECONST steps, critically damped: MuJoCo's floor is 2 steps,
+        # but at 2 the constraint and the implicit tendon damping grow a slow oscillation at
+        # the floating rest (measured: diverges after ~4 s at N = 5); 5 steps is steady.
+        eq = ET.SubElement(root, "equality")
+        ref = _v(EQUALITY_TIMECONST * timestep, 1)
+        for j in range(n):
+            first = j * N + 1
+            for k in range(first + 1, first + N):
+                for kind in ("slide", "hinge"):
+                    ET.SubElement(
+                        eq,
+                        "joint",
+                        joint1=f"{kind}{k}",
+                        joint2=f"{kind}{first}",
+                        polycoef="0 1 0 0 0",
+                        solref=ref,
+                    )
+    sensor = ET.SubElement(root, "sensor")
+    for j in range(n):
+        for a in (1, 2):
+            ET.SubElement(
+                sensor, "tendonpos", name=f"length{j + 1}{a}", tendon=f"actuator{j + 1}{a}"
+            )
+    return root
+
+
+def _to_text(root: ET.Element) -> str:
+    ET.indent(root, space="  ")
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _floating_qpos(params: SnakeParams, water: WaterParams, N: int) -> np.ndarray:
+    """Straight pose with the two lowest skin rows just below the surface (linearisation)."""
+    q = np.zeros(params.n_dof)
+    q[2] = water.surface_z - params.radius * np.sin(ring_sigma(water)).min() - 5e-4
+    return qpos_from_reference(q, params, N)
+
+
+def _tendon_jacobian(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    """d tendon length / d qvel (ntendon, nv) by central differences on the manifold."""
+    nv = model.nv
+    jac = np.empty((model.ntendon, nv))
+    q0 = data.qpos.copy()
+    eps = 1e-7
+    for i in range(nv):
+        dv = np.zeros(nv)
+        for sign in (1.0, -1.0):
+            dv[i] = sign * eps
+            data.qpos[:] = q0
+            mujoco.mj_integratePos(model, data.qpos, dv, 1.0)
+            mujoco.mj_fwdPosition(model, data)
+            if sign > 0:
+                hi = data.ten_length.copy()
+            else:
+                jac[:, i] = (hi - data.ten_length) / (2 * eps)
+    data.qpos[:] = q0
+    mujoco.mj_fwdPosition(model, data)
+    return jac
+
+
+def stability_limit(
+    model: mujoco.MjModel, params: SnakeParams, water: WaterParams, options: MjcfOptions
+) -> float:
+    """Largest step [s] at which the linearised semi-implicit scheme is stable.
+
+    Linearised at the straight floating pose: M from MuJoCo; tendon stiffness K_t = K J^T J
+    (explicit in MuJoCo) and damping D_t = eta J^T J (implicit in implicitfast); the water
+    support k_w, c_w on the two lowest skin rows (explicit: points water is applied as an
+    external force, native support is a contact). With equality coupling the motion is
+    restricted to the constraint null space. One step is
+        (M + dt D_i) v' = (M - dt D_e) v - dt K x,   x' = x + dt v',
+    and the limit is the largest dt whose amplification matrix has spectral radius <= 1
+    (bisection; the radius grows monotonically past the limit).
+    """
+    data = mujoco.MjData(model)
+    N = options.links_per_module
+    data.qpos[:] = _floating_qpos(params, water, N)
+    mujoco.mj_forward(model, data)
+    nv = model.nv
+    mass = np.zeros((nv, nv))
+    mujoco.mj_fullM(model, data, mass)
+    jt = _tendon_jacobian(model, data)
+    k_t = params.stiffness * jt.T @ jt
+    d_t = params.damping * jt.T @ jt
+    k_e = k_t.copy()
+    d_e = np.zeros((nv, nv))
+    implicit = options.integrator in ("implicitfast", "implicit")
+    d_i = d_t if implicit else np.zeros((nv, nv))
+    if not implicit:
+        d_e += d_t
+    if options.water != "none" and water.model != "none":
+        jacp = np.zeros((3, nv))
+        geo = chain_geometry(params, water, N)
+        skin_body, _ = _skin_local(geo)
+        n_sigma = geo.sigma.size
+        bottom = np.argsort(np.sin(geo.sigma))[:2]
+        for i in np.flatnonzero(np.isin(np.arange(skin_body.size) % n_sigma, bottom)):
+            site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"skin{i}")
+            mujoco.mj_jacSite(model, data, jacp, None, site)
+            jz = jacp[2]
+            k_e += water.support_stiffness * np.outer(jz, jz)
+            d_e += water.support_damping * np.outer(jz, jz)
+    if options.coupling == "equality" and model.neq:
+        rows = []
+        for e in range(model.neq):
+            row = np.zeros(nv)
+            row[model.jnt_dofadr[model.eq_obj1id[e]]] = 1.0
+            row[model.jnt_dofadr[model.eq_obj2id[e]]] = -1.0
+            rows.append(row)
+        _, sv, vt = np.linalg.svd(np.array(rows))
+        basis = vt[np.sum(sv > 1e-9) :].T
+    else:
+        basis = np.eye(nv)
+
+    def project(a: np.ndarray) -> np.ndarray:
+        return basis.T @ a @ basis
+
+    m_r, k_r, di_r, de_r = project(mass), project(k_e), project(d_i), project(d_e)
+    # Deflate the force-free motions (rigid drift): they decouple exactly in the M-orthogonal
+    # complement and would only add defective unit eigenvalues to the test below.
+    _, sv, vt = np.linalg.svd(k_r + di_r + de_r)
+    null = vt[np.sum(sv > 1e-9 * sv.max()) :].T
+    if null.shape[1]:
+        _, sv2, vt2 = np.linalg.svd(null.T @ m_r)
+        comp = vt2[np.sum(sv2 > 1e-12 * sv2.max()) :].T
+        m_r, k_r, di_r, de_r = (comp.T @ a @ comp for a in (m_r, k_r, di_r, de_r))
+    m_dim = m_r.shape[0]
+
+    def radius(dt: float) -> float:
+        a_inv = np.linalg.inv(m_r + dt * di_r)
+        b = a_inv @ (m_r - dt * de_r)
+        c = a_inv @ k_r
+        amp = np.block([[np.eye(m_dim) - dt * dt * c, dt * b], [-dt * c, b]])
+        return float(np.abs(np.linalg.eigvals(amp)).max())
+
+    lo, hi = 1e-6, 0.05
+    if radius(hi) <= 1.0 + 1e-9:
+        return hi
+    for _ in range(40):
+        mid = math.sqrt(lo * hi)
+        if radius(mid) <= 1.0 + 1e-9:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
+    """The default step [s]: SAFETY times the linear stability limit of
+    :func:`stability_limit`, rounded down to a divisor of 1/30 s so that the paper's 30 Hz
+    outputs fall on steps."""
+    probe = MjcfOptions(
+        options.links_per_module, options.coupling, options.water, 1e-3, options.integrator
+    )
+    model = mujoco.MjModel.from_xml_string(_to_text(_build_tree(params, water, probe, 1e-3, None)))
+    limit = stability_limit(model, params, water, options)
+    return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * SAFETY * limit)))
+
+
+def _contact_solref(
+    params: SnakeParams, water: WaterParams, options: MjcfOptions, dt: float
+) -> np.ndarray:
+    """Per-body direct (negative) solref giving the native support k_w, c_w per skin sphere."""
+    model = mujoco.MjModel.from_xml_string(_to_text(_build_tree(params, water, options, dt, None)))
+    coef = native_coefficients(water)
+    return coef.contact_solref(model.body_invweight0[1:, 0])
+
+
+def build_mjcf(params: SnakeParams, water: WaterParams, options: MjcfOptions | None = None) -> str:
+    """MJCF text of the snake (see the module docstring for the discretisation).
+
+    Args:
+        params, water: the reference's robot and water (SI units, pressure in bar).
+        options: discretisation, coupling, water model, timestep, integrator.
+
+    Returns:
+        The XML, loadable by ``mujoco.MjModel.from_xml_string`` and ``dm_control.mjcf``.
+    """
+    options = options or MjcfOptions()
+    dt = options.timestep or derive_timestep(params, water, options)
+    solref = None
+    if options.water == "native" and water.model != "none":
+        solref = _contact_solref(params, water, options, dt)
+    return _to_text(_build_tree(params, water, options, dt, solref))
+
+
+def model_path(water_model: str) -> Path:
+    return MODELS_DIR / f"soft_snake_{water_model}.xml"
+
+
+def default_models() -> dict[str, str]:
+    """The committed models: default parameters and options, both water models."""
+    return {
+        w: build_mjcf(SnakeParams(), WaterParams(), MjcfOptions(water=w))
+        for w in ("points", "native")
+    }
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m softsnake_mj.mjcf --write models/``: regenerate the committed MJCF."""
+    parser = argparse.ArgumentParser(description=main.__doc__)
+    parser.add_argument("--write", type=Path, default=MODELS_DIR, help="output folder")
+    args = parser.parse_args(argv)
+    args.write.mkdir(parents=True, exist_ok=True)
+    for w, text in default_models().items():
+        path = args.write / f"soft_snake_{w}.xml"
+        path.write_text(text)
+        print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

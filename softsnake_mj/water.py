@@ -1,0 +1,203 @@
+"""Water on the MuJoCo chain: the reference's "points" law in numpy, and the "native" model.
+
+Skin points on the chain ("points" and the reported skin of both models)
+------------------------------------------------------------------------
+Ring i lies in the node interval k .. k+1 at fraction f (``ChainGeometry``). Its centre is the
+quadratic Bezier of node k, the hinge anchor H between the nodes and node k+1,
+    c = (1-f)^2 x_k + 2 f (1-f) H + f^2 x_{k+1},
+tangent to both links at the nodes, so rings follow the deformed chain as steps extend and
+bend; its frame is the parent frame turned by the fraction f of the hinge angle,
+    x = cos(f theta) X_k + sin(f theta) Z_k,   y = Y_k,
+and point sigma is c + r (cos sigma x + sin sigma y) (SPEC 2). A point's force is shared by
+the two bodies with weights (1-f, f), applied at the point; its velocity is the same blend of
+the two bodies' rigid velocities at the point, so force and velocity are power-conjugate (the
+drag can only dissipate).
+
+"Native" water (no Python in the step loop)
+-------------------------------------------
+Support: every skin point carries a tiny frictionless sphere that collides with a plane at the
+surface. MuJoCo's soft contact with constant impedance d (solimp dmin = dmax = d) and direct
+solref (-k, -b) has reference acceleration aref = -(b v + k r) / d and regulariser
+R = (1 - d) / d * A_hat, A_hat the body's translational inverse weight (``body_invweight0``);
+the contact force is f = (aref - a) / R = -(k r + b v) / ((1 - d) A_hat) - a d / ((1 - d) A_hat).
+Choosing k = k_w (1 - d) A_hat and b = c_w (1 - d) A_hat per body gives exactly the reference's
+spring-damper k_w, c_w per submerged point (and no pull, as a contact cannot pull), plus an
+added normal inertia d / (1 - d) of the contact's effective mass (1 % at d = 0.01).
+Drag: MuJoCo's ellipsoid fluid model on a sphere of radius a gives the blunt drag
+f = -rho C_blunt (pi a^2) |v| v (no 1/2 factor); C_blunt = C_D A / (2 pi a^2) makes it exactly
+the reference's -1/2 C_D rho A |v| v. Spheres are placed at the two lowest skin rows only (the
+62 points the reference floats on), and slender, angular, Kutta and Magnus coefficients are 0;
+added mass ~ rho (4/3 pi a^3) / 2 = 2e-6 kg per sphere at a = 1 mm is negligible. Limitation:
+MuJoCo's fluid has no free surface, so this drag also acts in the air (the drop falls with a
+drag k = 62 * C_D rho A / 2 = 3.1 kg/m: terminal speed sqrt(m g / k) = 0.97 m/s) and it does
+not follow which points are actually wet when the snake rolls.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from custom_model.params import WaterParams
+
+NATIVE_IMPEDANCE = 0.01
+DRAG_SPHERE_RADIUS = 1e-3  # m
+
+
+@dataclass(frozen=True)
+class NativeCoefficients:
+    """MuJoCo parameters of the native water derived from the points model (module docstring).
+
+    Attributes:
+        impedance: constant solimp d of the support contacts [-].
+        drag_sphere_radius: radius a of the fluid-drag spheres [m].
+        blunt_drag: ellipsoid-model C_blunt = C_D A / (2 pi a^2) [-].
+        support_stiffness, support_damping: k_w [N/m] and c_w [N s/m] per point.
+    """
+
+    impedance: float
+    drag_sphere_radius: float
+    blunt_drag: float
+    support_stiffness: float
+    support_damping: float
+
+    def contact_solref(self, inv_weight: np.ndarray) -> np.ndarray:
+        """Direct solref (-k, -b) per body from its translational inverse weight [1/kg]."""
+        scale = (1.0 - self.impedance) * np.asarray(inv_weight, float)
+        return -np.stack([self.support_stiffness * scale, self.support_damping * scale], axis=1)
+
+
+def native_coefficients(water: WaterParams) -> NativeCoefficients:
+    """The native model's coefficients for ``water`` (derivation in the module docstring)."""
+    a = DRAG_SPHERE_RADIUS
+    return NativeCoefficients(
+        impedance=NATIVE_IMPEDANCE,
+        drag_sphere_radius=a,
+        blunt_drag=water.drag_coefficient * water.point_area / (2 * np.pi * a * a),
+        support_stiffness=water.support_stiffness,
+        support_damping=water.support_damping,
+    )
+
+
+def points_law(x: np.ndarray, v: np.ndarray, water: WaterParams) -> tuple[np.ndarray, np.ndarray]:
+    """SPEC 4 on points x, v (P, 3) [m, m/s]: forces (P, 3) [N] and the submerged mask (P,)."""
+    sub = x[:, 2] < water.surface_z
+    gain = 0.5 * water.drag_coefficient * water.density * water.point_area
+    speed = np.sqrt(np.einsum("ij,ij->i", v, v))
+    force = (-gain * speed)[:, None] * v
+    force[:, 2] += np.maximum(
+        -water.support_stiffness * (x[:, 2] - water.surface_z) - water.support_damping * v[:, 2],
+        0.0,
+    )
+    force[~sub] = 0.0
+    return force, sub
+
+
+class SkinKernel:
+    """Skin points of the chain, their velocities and the application of point forces.
+
+    Args:
+        model: the compiled snake (bodies ``link0`` .. ``link{nb-1}``, hinges ``hinge1`` ..).
+        geometry: its :class:`softsnake_mj.mjcf.ChainGeometry`.
+        water: the water (law and surface) for :meth:`step_forces`.
+    """
+
+    def __init__(self, model: mujoco.MjModel, geometry, water: WaterParams) -> None:
+        geo = geometry
+        self.water = water
+        self.nb = geo.nb
+        self.radius = geo.radius
+        name = mujoco.mjtObj
+        self.body_ids = np.array(
+            [mujoco.mj_name2id(model, name.mjOBJ_BODY, f"link{k}") for k in range(geo.nb)]
+        )
+        if not np.array_equal(self.body_ids, np.arange(1, geo.nb + 1)):
+            raise ValueError("the snake's links must be bodies 1 .. nb in order")
+        hinge = [mujoco.mj_name2id(model, name.mjOBJ_JOINT, f"hinge{k}") for k in range(1, geo.nb)]
+        self.hinge_ids = np.array(hinge)
+        self.hinge_qpos = model.jnt_qposadr[self.hinge_ids]
+        k, f = geo.ring_body, geo.ring_frac
+        self.k, self.k1, self.f = k, k + 1, f
+        self.w0, self.wh, self.w1 = (1 - f) ** 2, 2 * f * (1 - f), f * f
+        n_rings = k.size
+        weights = np.zeros((n_rings, geo.nb))
+        weights[np.arange(n_rings), k] += 1 - f
+        weights[np.arange(n_rings), k + 1] += f
+        self.weights = weights
+        self.weights_t = np.ascontiguousarray(weights.T)
+        self.cos_s = np.cos(geo.sigma)[None, :, None] * geo.radius
+        self.sin_s = np.sin(geo.sigma)[None, :, None] * geo.radius
+        self.n_sigma = geo.sigma.size
+        self.gain = 0.5 * water.drag_coefficient * water.density * water.point_area
+
+    def ring_centres(self, data: mujoco.MjData) -> np.ndarray:
+        """Neutral-axis points of the rings (R, 3) [m]: the backbone."""
+        xpos = data.xpos[1 : self.nb + 1]
+        anchor = data.xanchor[self.hinge_ids]
+        return (
+            self.w0[:, None] * xpos[self.k]
+            + self.wh[:, None] * anchor[self.k]
+            + self.w1[:, None] * xpos[self.k1]
+        )
+
+    def points(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """Skin positions and velocities (R, n_sigma, 3) [m, m/s] (after mj_step1/mj_forward)."""
+        centre = self.ring_centres(data)
+        frame = data.xmat[1 : self.nb + 1].reshape(-1, 3, 3)[self.k]
+        ang = self.f * data.qpos[self.hinge_qpos][np.minimum(self.k, self.nb - 2)]
+        xh = np.cos(ang)[:, None] * frame[:, :, 0] + np.sin(ang)[:, None] * frame[:, :, 2]
+        pts = centre[:, None, :] + self.cos_s * xh[:, None, :] + self.sin_s * frame[:, None, :, 1]
+        cvel = data.cvel[1 : self.nb + 1]
+        w = self.weights @ cvel  # (R, 6): blended angular and linear (at the c-frame origin)
+        rel = pts - data.subtree_com[1]
+        om = w[:, None, :3]
+        vel = w[:, None, 3:] + np.stack(
+            (
+                om[..., 1] * rel[..., 2] - om[..., 2] * rel[..., 1],
+                om[..., 2] * rel[..., 0] - om[..., 0] * rel[..., 2],
+                om[..., 0] * rel[..., 1] - om[..., 1] * rel[..., 0],
+            ),
+            axis=-1,
+        )
+        return pts, vel
+
+    def body_wrench(self, data: mujoco.MjData, pts: np.ndarray, force: np.ndarray) -> np.ndarray:
+        """Per-body force and torque about the body CoM (nb, 6) of point forces (R, S, 3)."""
+        f_ring = force.sum(axis=1)
+        m_ring = np.cross(pts, force).sum(axis=1)
+        f_body = self.weights_t @ f_ring
+        m_body = self.weights_t @ m_ring - np.cross(data.xipos[1 : self.nb + 1], f_body)
+        return np.concatenate([f_body, m_body], axis=1)
+
+    def step_forces(self, data: mujoco.MjData) -> None:
+        """Evaluate SPEC 4 on the current state and write it to ``data.xfrc_applied``."""
+        w = self.water
+        # Ring centres are convex combinations of nodes and anchors: a cheap exact test.
+        low = min(data.xpos[1 : self.nb + 1, 2].min(), data.xanchor[self.hinge_ids, 2].min())
+        if low - self.radius >= w.surface_z:
+            data.xfrc_applied[1 : self.nb + 1] = 0.0
+            return
+        pts, vel = self.points(data)
+        z = pts[..., 2]
+        sub = z < w.surface_z
+        if not sub.any():
+            data.xfrc_applied[1 : self.nb + 1] = 0.0
+            return
+        speed = np.sqrt(np.einsum("ijk,ijk->ij", vel, vel))
+        force = (-self.gain * speed)[..., None] * vel
+        force[..., 2] += np.maximum(
+            -w.support_stiffness * (z - w.surface_z) - w.support_damping * vel[..., 2], 0.0
+        )
+        force *= sub[..., None]
+        data.xfrc_applied[1 : self.nb + 1] = self.body_wrench(data, pts, force)
+
+    def point_forces(
+        self, data: mujoco.MjData
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Positions, velocities, SPEC 4 forces (P, 3) and submerged mask (P,) at the state."""
+        pts, vel = self.points(data)
+        x, v = pts.reshape(-1, 3), vel.reshape(-1, 3)
+        force, sub = points_law(x, v, self.water)
+        return x, v, force, sub
