@@ -57,7 +57,7 @@ from .water import native_coefficients
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 SKIN_SPHERE_RADIUS = 5e-4  # m: contact spheres of the native support (only their centres matter)
-EQUALITY_TIMECONST = 5  # equality solref time constant, in steps
+COUPLING_FACTOR = 100.0  # equal-joint coupling stiffness / actuator stiffness on a joint
 SAFETY = 0.5  # fraction of the linear stability limit used as the step (nonlinear margin)
 
 
@@ -294,6 +294,117 @@ def _skin_local(geo: ChainGeometry) -> tuple[np.ndarray, np.ndarray]:
     return np.repeat(body, cs.size), local.reshape(-1, 3)
 
 
+def native_groups(
+    skin_body: np.ndarray, n_sigma: int, bottom: np.ndarray
+) -> tuple[list[tuple[int, int, np.ndarray]], list[tuple[int, np.ndarray]]]:
+    """Lumping of the native water: (body, row, points) per support sphere and (body, points)
+    per drag sphere (the body's points on the two lowest rows)."""
+    idx = np.arange(skin_body.size)
+    support, drag = [], []
+    for k in np.unique(skin_body):
+        on = idx[skin_body == k]
+        for row in range(n_sigma):
+            pts = on[on % n_sigma == row]
+            if pts.size:
+                support.append((int(k), row, pts))
+        keel = on[np.isin(on % n_sigma, bottom)]
+        if keel.size:
+            drag.append((int(k), keel))
+    return support, drag
+
+
+def _native_geoms(
+    body: ET.Element,
+    k: int,
+    skin_body: np.ndarray,
+    skin_local: np.ndarray,
+    n_sigma: int,
+    bottom: np.ndarray,
+    coef,
+    contact_solref: np.ndarray | None,
+) -> None:
+    """Support spheres (one per skin row of the body, at its points' centroid, n k_w and n c_w
+    for its n points: the resultant force and moment of the n point springs while all are
+    wet, the law being linear) and one fluid-drag sphere (n times the point drag at the
+    centroid of its keel points); lumping keeps the contact count, MuJoCo's main cost, low."""
+    support, drag = native_groups(skin_body, n_sigma, bottom)
+    for kb, row, pts in support:
+        if kb != k:
+            continue
+        sphere = ET.SubElement(
+            body,
+            "geom",
+            name=f"support{k}_{row}",
+            type="sphere",
+            size=_f(SKIN_SPHERE_RADIUS),
+            pos=_v(*skin_local[pts].mean(axis=0)),
+            contype="0",
+            conaffinity="1",
+            condim="1",
+            group="4",
+            mass="0",
+            solimp=_v(coef.impedance, coef.impedance, 0.001, 0.5, 2),
+        )
+        if contact_solref is not None:
+            sphere.set("solref", _v(*(contact_solref[k] * pts.size)))
+    for kb, pts in drag:
+        if kb != k:
+            continue
+        ET.SubElement(
+            body,
+            "geom",
+            name=f"drag{k}",
+            type="sphere",
+            size=_f(coef.drag_sphere_radius),
+            pos=_v(*skin_local[pts].mean(axis=0)),
+            contype="0",
+            conaffinity="0",
+            group="5",
+            mass="0",
+            fluidshape="ellipsoid",
+            fluidcoef=_v(coef.blunt_drag * pts.size, 0, 0, 0, 0),
+        )
+
+
+def coupling_gains(params: SnakeParams, N: int) -> dict[str, tuple[float, float]]:
+    """Stiffness and damping of the equal-joint couplings, per joint kind.
+
+    Joint *equality constraints* cannot be used: MuJoCo solves constraint forces for the
+    explicit acceleration and only then applies the implicit tendon damping, so with
+    eta = 90 N s/m the constraint forces go unbalanced (measured: a hinge rate of 149 rad/s
+    after the first 3.3 ms step under 1 bar of differential pressure, where the damped rate is
+    18 rad/s, and divergence within 30 ms for every link count). The links of a module are
+    instead held equal by fixed tendons q_i - q_(i-1) (springlength 0) that are
+    COUPLING_FACTOR times stiffer than the two actuators act on one joint (2 K per slide,
+    2 K r^2 per hinge) with the actuators' damping-to-stiffness ratio eta / K: their damping
+    is implicit like the actuators', so for dt < 2 eta / K they add no stability limit, and a
+    zigzag-driving force f leaves only f / (COUPLING_FACTOR 2 K) of unevenness.
+    """
+    k_slide = COUPLING_FACTOR * 2 * params.stiffness
+    k_hinge = COUPLING_FACTOR * 2 * params.stiffness * params.radius**2
+    ratio = params.damping / params.stiffness
+    return {"slide": (k_slide, k_slide * ratio), "hinge": (k_hinge, k_hinge * ratio)}
+
+
+def _coupling_tendons(tendons: ET.Element, params: SnakeParams, n: int, N: int) -> None:
+    """Fixed tendons holding consecutive joints of each module equal (coupling "equality")."""
+    gains = coupling_gains(params, N)
+    for j in range(n):
+        for k in range(j * N + 2, (j + 1) * N + 1):
+            for kind in ("slide", "hinge"):
+                stiff, damp = gains[kind]
+                ten = ET.SubElement(
+                    tendons,
+                    "fixed",
+                    name=f"even_{kind}{k}",
+                    stiffness=_f(stiff),
+                    damping=_f(damp),
+                    springlength="0",
+                )
+                ET.SubElement(ten, "joint", joint=f"{kind}{k}", coef="1")
+                ET.SubElement(ten, "joint", joint=f"{kind}{k - 1}", coef="-1")
+
+
 def _build_tree(
     params: SnakeParams,
     water: WaterParams,
@@ -403,39 +514,8 @@ def _build_tree(
                 group="2",
                 rgba="0.9 0.9 0.9 1",
             )
-            if not native:
-                continue
-            sphere = ET.SubElement(
-                body,
-                "geom",
-                name=f"support{i}",
-                type="sphere",
-                size=_f(SKIN_SPHERE_RADIUS),
-                pos=_v(*skin_local[i]),
-                contype="0",
-                conaffinity="1",
-                condim="1",
-                group="4",
-                mass="0",
-                solimp=_v(coef.impedance, coef.impedance, 0.001, 0.5, 2),
-            )
-            if contact_solref is not None:
-                sphere.set("solref", _v(*contact_solref[k]))
-            if i % n_sigma in bottom:
-                ET.SubElement(
-                    body,
-                    "geom",
-                    name=f"drag{i}",
-                    type="sphere",
-                    size=_f(coef.drag_sphere_radius),
-                    pos=_v(*skin_local[i]),
-                    contype="0",
-                    conaffinity="0",
-                    group="5",
-                    mass="0",
-                    fluidshape="ellipsoid",
-                    fluidcoef=_v(coef.blunt_drag, 0, 0, 0, 0),
-                )
+        if native:
+            _native_geoms(body, k, skin_body, skin_local, n_sigma, bottom, coef, contact_solref)
         parent = body
 
     tendons = ET.SubElement(root, "tendon")
@@ -464,23 +544,7 @@ def _build_tree(
                 ctrlrange=_v(0, params.max_pressure),
             )
     if options.coupling == "equality":
-        # Time constant EQUALITY_TIMECONST steps, critically damped: MuJoCo's floor is 2 steps,
-        # but at 2 the constraint and the implicit tendon damping grow a slow oscillation at
-        # the floating rest (measured: diverges after ~4 s at N = 5); 5 steps is steady.
-        eq = ET.SubElement(root, "equality")
-        ref = _v(EQUALITY_TIMECONST * timestep, 1)
-        for j in range(n):
-            first = j * N + 1
-            for k in range(first + 1, first + N):
-                for kind in ("slide", "hinge"):
-                    ET.SubElement(
-                        eq,
-                        "joint",
-                        joint1=f"{kind}{k}",
-                        joint2=f"{kind}{first}",
-                        polycoef="0 1 0 0 0",
-                        solref=ref,
-                    )
+        _coupling_tendons(tendons, params, n, N)
     sensor = ET.SubElement(root, "sensor")
     for j in range(n):
         for a in (1, 2):
@@ -529,11 +593,11 @@ def stability_limit(
 ) -> float:
     """Largest step [s] at which the linearised semi-implicit scheme is stable.
 
-    Linearised at the straight floating pose: M from MuJoCo; tendon stiffness K_t = K J^T J
-    (explicit in MuJoCo) and damping D_t = eta J^T J (implicit in implicitfast); the water
-    support k_w, c_w on the two lowest skin rows (explicit: points water is applied as an
-    external force, native support is a contact). With equality coupling the motion is
-    restricted to the constraint null space. One step is
+    Linearised at the straight floating pose: M from MuJoCo; tendon stiffness
+    K_t = sum k_i J_i^T J_i over all tendons (actuators and equal-joint couplings; explicit in
+    MuJoCo) and damping D_t = sum c_i J_i^T J_i (implicit in implicitfast, explicit for Euler
+    and RK4); the water support k_w, c_w on the two lowest skin rows (explicit: points water is
+    an external force, the native support a contact). One step is
         (M + dt D_i) v' = (M - dt D_e) v - dt K x,   x' = x + dt v',
     and the limit is the largest dt whose amplification matrix has spectral radius <= 1
     (bisection; the radius grows monotonically past the limit).
@@ -546,8 +610,8 @@ def stability_limit(
     mass = np.zeros((nv, nv))
     mujoco.mj_fullM(model, data, mass)
     jt = _tendon_jacobian(model, data)
-    k_t = params.stiffness * jt.T @ jt
-    d_t = params.damping * jt.T @ jt
+    k_t = jt.T @ (model.tendon_stiffness[:, None] * jt)
+    d_t = jt.T @ (model.tendon_damping[:, None] * jt)
     k_e = k_t.copy()
     d_e = np.zeros((nv, nv))
     implicit = options.integrator in ("implicitfast", "implicit")
@@ -566,17 +630,7 @@ def stability_limit(
             jz = jacp[2]
             k_e += water.support_stiffness * np.outer(jz, jz)
             d_e += water.support_damping * np.outer(jz, jz)
-    if options.coupling == "equality" and model.neq:
-        rows = []
-        for e in range(model.neq):
-            row = np.zeros(nv)
-            row[model.jnt_dofadr[model.eq_obj1id[e]]] = 1.0
-            row[model.jnt_dofadr[model.eq_obj2id[e]]] = -1.0
-            rows.append(row)
-        _, sv, vt = np.linalg.svd(np.array(rows))
-        basis = vt[np.sum(sv > 1e-9) :].T
-    else:
-        basis = np.eye(nv)
+    basis = np.eye(nv)
 
     def project(a: np.ndarray) -> np.ndarray:
         return basis.T @ a @ basis

@@ -21,7 +21,7 @@ from .mjcf import (
     reference_from_qpos,
 )
 from .options import MjcfOptions
-from .water import SkinKernel, native_coefficients
+from .water import SkinKernel
 
 MAX_SPEED = 100.0  # m/s or rad/s: any generalised velocity beyond this is divergence
 _BAD = (
@@ -53,6 +53,7 @@ class SnakeModel:
         geo = chain_geometry(scenario.params, scenario.water, options.links_per_module)
         kernel = SkinKernel(model, geo, scenario.water)
         self = cls(scenario, options, model, data, kernel, water)
+        self._native_maps()
         self.reset()
         return self
 
@@ -117,7 +118,8 @@ class SnakeModel:
         }
 
     def native_point_forces(self) -> np.ndarray:
-        """Per-skin-point native water force (P, 3) [N]: its contact plus its fluid drag."""
+        """Per-skin-point native water force (P, 3) [N]: each lumped support contact and drag
+        sphere shared equally by the points it stands for (their sum is MuJoCo's own)."""
         m, d = self.model, self.data
         n_pts = self.scenario.water.n_points(self.scenario.params.n_modules)
         out = np.zeros((n_pts, 3))
@@ -127,30 +129,36 @@ class SnakeModel:
             mujoco.mj_contactForce(m, d, i, c6)
             world = con.frame.reshape(3, 3).T @ c6[:3]
             for gid, sign in ((con.geom2, 1.0), (con.geom1, -1.0)):
-                name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, gid) or ""
-                if name.startswith("support"):
-                    out[int(name[7:])] += sign * world
-        coef = native_coefficients(self.scenario.water)
-        gain = self.scenario.water.density * coef.blunt_drag * math.pi * coef.drag_sphere_radius**2
-        for gid in self._drag_geoms():
-            b = m.geom_bodyid[gid]
-            vel = np.zeros(6)
+                pts = self._support.get(int(gid))
+                if pts is not None:
+                    out[pts] += sign * world / pts.size
+        vel = np.zeros(6)
+        for gid, (pts, gain) in self._drag.items():
             mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_GEOM, gid, vel, 0)
             v = vel[3:]
-            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, gid)
-            del b
-            out[int(name[4:])] += -gain * np.linalg.norm(v) * v
+            out[pts] += -gain * np.linalg.norm(v) * v / pts.size
         return out
 
-    def _drag_geoms(self) -> list[int]:
-        if not hasattr(self, "_drag_ids"):
-            m = self.model
-            self._drag_ids = [
-                g
-                for g in range(m.ngeom)
-                if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "").startswith("drag")
-            ]
-        return self._drag_ids
+    def _native_maps(self) -> None:
+        """Geom id -> skin points of the native support and drag spheres (``mjcf`` lumping)."""
+        from .mjcf import _skin_local, native_groups
+
+        m, s = self.model, self.scenario
+        geo = chain_geometry(s.params, s.water, self.options.links_per_module)
+        skin_body, _ = _skin_local(geo)
+        bottom = np.argsort(np.sin(geo.sigma))[:2]
+        support, drag = native_groups(skin_body, geo.sigma.size, bottom)
+        self._support, self._drag = {}, {}
+        for k, row, pts in support:
+            gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"support{k}_{row}")
+            if gid >= 0:
+                self._support[gid] = pts
+        for k, pts in drag:
+            gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"drag{k}")
+            if gid >= 0:
+                a = m.geom_size[gid, 0]
+                gain = m.opt.density * m.geom_fluid[gid, 1] * math.pi * a * a
+                self._drag[gid] = (pts, gain)
 
     def advance(self, ctrl: np.ndarray, t0: float) -> None:
         """Take len(ctrl) physics steps from simulated time t0 [s] with the given pressures."""
