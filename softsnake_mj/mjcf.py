@@ -1,41 +1,46 @@
 """Generate the MJCF of the snake from the reference's parameter dataclasses.
 
-Discretisation (N = ``links_per_module``, h = L0 / (2 N))
--------------------------------------------------------
-Every module is cut into N arc steps of rest length 2h. The chain is the *tangent polygon* of
-the modules' arcs: body k (k = 0 .. nN) sits at the arc node xi_k = k / N (global), its frame is
-the slice frame there (z the neutral axis, x toward actuator 1, y the bending axis), and the
-joint between bodies k-1 and k lies half-way between the nodes. That joint is a slide along the
-parent's z (the step's extension s_k) followed by a hinge about -y through the half-way point
-(angle theta_k, positive bends away from actuator 1 as SPEC 2). So the bend of a module is
-split evenly over its N hinges (theta = phi / N), the hinges nearest a module boundary are half
-a step from it, and the link straddling a boundary is half of each module: its frame *is* the
-module tip frame. Unlike a chord (inscribed) polygon, every joint belongs to exactly one
-module, so each module's two tendons cross exactly its own N joints and nothing is left
-unactuated at the boundaries; and the tail body frame is the reference base frame T_b itself.
+Discretisation (N = ``links_per_module``, h = L0 / (2 N), e = free_extension / (2 N))
+-----------------------------------------------------------------------------------
+Every module is cut into N arc steps of rest length 2h. Body k (k = 0 .. nN) sits at the arc
+node xi_k = k / N (global); its frame is the slice frame there (z the neutral axis, x toward
+actuator 1, y the bending axis). The joint between bodies k-1 and k is a slide s along the
+parent's z (the step's extension) followed by a hinge about -y (angle theta, positive bends
+away from actuator 1 as SPEC 2) whose anchor is u = h - e/2 + s after the parent node and
+w = h + e/2 before the child node. So the chain is the tangent polygon of the arcs, exactly
+symmetric (u = w) at the step extension e, i.e. at half the free extension, where every gait
+of the paper keeps the mean extension (P_j1 + P_j2 = 3 bar). The bend of a module is split
+evenly over its N hinges, the hinges nearest a module boundary are half a step from it, and
+the link straddling a boundary is half of each module: its frame *is* the module tip frame.
+Unlike a chord (inscribed) polygon, every joint belongs to exactly one module, so a module's
+two tendons cross exactly its own N joints and nothing is left unactuated at the boundaries;
+and the tail body frame is the reference base frame T_b itself (no half-step offset).
 
 Map between reference coordinates and joints, per module (phi, L = L0 + mean extension):
-    theta = phi / N,   S = 2 h + s = (L / N) tan(theta / 2) / (theta / 2),
-the tangent-polygon step of an arc of length L / N and angle theta; inverted exactly by
-:func:`reference_from_qpos`.
+theta = phi / N and the slide that makes the node chord sqrt(u^2 + w^2 + 2 u w cos theta) the
+arc's chord 2 (L / N) sin(theta / 2) / theta (:func:`qpos_from_reference`, inverted by
+:func:`reference_from_qpos`); equal joints then put the nodes on a circle of the module's
+radius at its arc spacing, exactly on the reference arc when u = w.
 
 Actuators: two spatial tendons per module through sites at (+-r, 0, 0) on its N + 1 node
-bodies (the straight length is 2hN = L0), stiffness K, damping eta, springlength L0, and one
+bodies (straight length 2hN = L0), stiffness K, damping eta, springlength L0, and one
 ``general`` actuator per tendon with force k_p * ctrl, ctrl = pressure [bar] in
 [0, max_pressure]; a positive tendon force lengthens the tendon.
 
 Rest shape and its discretisation error: a constant pressure is balanced with zero tendon
-tension, so each tendon settles at exactly L0 + k_p P / K. The site-to-site chord across one
-joint is d = sqrt(((S cos(theta/2) +- 2 r sin(theta/2))^2 + s^2 sin^2(theta/2)), so with equal
-joints the bend and arc length the chain reaches are (to O(s^2 theta^2 / S^2))
-    phi_mj = 2 N asin(phi / (2 N)) = phi (1 + phi^2 / (24 N^2) + ...),
-    L_mj = (L0 + l) (theta/2) / sin(theta/2) = (L0 + l) (1 + theta^2 / 24 + ...),
-chords of the actuators' arcs being shorter than the arcs. :func:`rest_shape_prediction`
-solves the chord equations exactly; ``tests/softsnake_mj`` checks both.
+tension, so each tendon settles at exactly L0 + k_p P / K. Across one joint the site-to-site
+chord is d = sqrt(((u + w) cos(theta/2) +- 2 r sin(theta/2))^2 + (u - w)^2 sin^2(theta/2)),
+the chord of the actuator's arc, shorter than the arc. With equal joints the chain therefore
+rests at (u = w; :func:`rest_shape_prediction` solves the exact equations)
+    phi_mj = 2 N asin(phi / (2 N)) = phi (1 + phi^2 / (24 N^2) + O(phi^4 / N^4)),
+    L_mj = L (theta/2) / sin(theta/2) = L (1 + theta^2 / 24 + ...),   theta = phi_mj / N,
+i.e. it over-bends by phi^3 / (24 N^2) (0.029 rad at the largest bend 2.6 rad, N = 5) and
+over-extends by L theta^2 / 24 (2.1 mm there).
 
 Mass: the thin-disc distribution of SPEC 3 lumped per link: a body carries the mass of its arc
 step (m / N; m / (2N) for the half links at tail and head) spread uniformly over the step, so
-its inertia about its centre is M (r^2/4 + len^2/12) across and M r^2 / 2 along the axis.
+its inertia about its centre is M (r^2/4 + len^2/12) across and M r^2 / 2 along the axis; in
+the straight pose the chain's inertia equals the continuous body's exactly.
 """
 
 from __future__ import annotations
@@ -123,22 +128,36 @@ def chain_geometry(params: SnakeParams, water: WaterParams, links_per_module: in
 # -- coordinates -----------------------------------------------------------------------------
 
 
-def _tanc(x: np.ndarray) -> np.ndarray:
-    """tan(x) / x, with its Taylor series near 0 (no 0/0)."""
+def _sinc(x: np.ndarray) -> np.ndarray:
+    """sin(x) / x, with its Taylor series near 0 (no 0/0)."""
     x = np.asarray(x, float)
     small = np.abs(x) < 1e-4
     safe = np.where(small, 1.0, x)
-    return np.where(small, 1.0 + x * x / 3.0, np.tan(safe) / safe)
+    return np.where(small, 1.0 - x * x / 6.0, np.sin(safe) / safe)
+
+
+def mid_extension(params: SnakeParams, links_per_module: int) -> float:
+    """Step extension e [m] at half the free extension, where the hinge sits mid-step."""
+    return 0.5 * params.free_extension / links_per_module
+
+
+def _sides(params: SnakeParams, N: int, slide: np.ndarray) -> tuple[np.ndarray, float]:
+    """Node-to-hinge distances u (parent side, with the slide) and w (child side) [m]."""
+    h = params.rest_length / (2 * N)
+    e = mid_extension(params, N)
+    return h - 0.5 * e + np.asarray(slide, float), h + 0.5 * e
 
 
 def qpos_from_reference(
     q: np.ndarray, params: SnakeParams, links_per_module: int = MjcfOptions().links_per_module
 ) -> np.ndarray:
-    """MuJoCo qpos of the reference coordinates Q (SPEC 2) for the tangent-polygon chain.
+    """MuJoCo qpos of the reference coordinates Q (SPEC 2).
 
     Free joint: base position and quat(R_b), R_b = Rz(alpha) Ry(beta) Rx(gamma) R0. Module j
-    (bend phi_j, length L_j): every hinge theta = phi_j / N and every slide
-    s = (L_j / N) tan(theta/2) / (theta/2) - L0 / N.
+    (bend phi_j, length L_j): every hinge theta = phi_j / N, and every slide such that the
+    node-to-node chord sqrt(u^2 + w^2 + 2 u w cos theta) equals the chord 2 (L_j/N)
+    sin(theta/2) / theta of the reference arc, so the nodes lie on a circle of the module's
+    radius at the module's arc spacing.
     """
     q = np.asarray(q, float)
     n, N = params.n_modules, links_per_module
@@ -148,13 +167,15 @@ def qpos_from_reference(
     phi = (l1 - l2) / (2 * params.radius)
     length = params.rest_length + 0.5 * (l1 + l2)
     theta = phi / N
-    step = length / N * _tanc(theta / 2)
+    chord = length / N * _sinc(theta / 2)
+    u0, w = _sides(params, N, 0.0)
+    u = -w * np.cos(theta) + np.sqrt(chord**2 - (w * np.sin(theta)) ** 2)
     qpos = np.empty(7 + 2 * n * N)
     qpos[0:3] = q[0:3]
     quat = np.empty(4)
     mujoco.mju_mat2Quat(quat, euler_rotation(*q[3:6]).reshape(-1))
     qpos[3:7] = quat
-    qpos[7::2] = np.repeat(step - params.rest_length / N, N)
+    qpos[7::2] = np.repeat(u - u0, N)
     qpos[8::2] = np.repeat(theta, N)
     return qpos
 
@@ -168,8 +189,8 @@ def qvel_from_reference(
     """MuJoCo qvel of the reference rates Q' at Q.
 
     Free joint: world linear velocity of the base and its angular velocity in the base frame
-    (MuJoCo's convention), from the Euler rates; joints: the derivative of
-    :func:`qpos_from_reference` (central difference, error ~1e-10 relative).
+    (MuJoCo's convention), from the Euler rates; joints: the directional derivative of
+    :func:`qpos_from_reference` along Q' (central difference, relative error ~1e-9).
     """
     q, qd = np.asarray(q, float), np.asarray(qd, float)
     N = links_per_module
@@ -183,13 +204,13 @@ def qvel_from_reference(
             [math.cos(a) * math.cos(b), math.sin(a) * math.cos(b), -math.sin(b)],
         ]
     )
-    w_world = axes.T @ qd[3:6]
-    qvel[3:6] = euler_rotation(*q[3:6]).T @ w_world
-    eps = 1e-6 * max(1.0, float(np.abs(qd).max()))
-    hi = qpos_from_reference(q + eps * qd / max(np.abs(qd).max(), 1e-300), params, N)
-    lo = qpos_from_reference(q - eps * qd / max(np.abs(qd).max(), 1e-300), params, N)
-    scale = max(np.abs(qd).max(), 1e-300)
-    qvel[6:] = (hi[7:] - lo[7:]) / (2 * eps) * scale
+    qvel[3:6] = euler_rotation(*q[3:6]).T @ (axes.T @ qd[3:6])
+    scale = float(np.abs(qd[6:]).max()) if qd.size > 6 else 0.0
+    if scale > 0.0:
+        eps = 1e-6
+        hi = qpos_from_reference(q + eps * qd / scale, params, N)
+        lo = qpos_from_reference(q - eps * qd / scale, params, N)
+        qvel[6:] = (hi[7:] - lo[7:]) / (2 * eps) * scale
     return qvel
 
 
@@ -198,15 +219,17 @@ def reference_from_qpos(
 ) -> np.ndarray:
     """Reference coordinates Q of a chain state: the inverse of :func:`qpos_from_reference`.
 
-    Per module phi = sum theta_k and L = sum S_k (theta_k/2) / tan(theta_k/2) (the arc length
-    whose tangent polygon the steps are); exact for equal joints, a consistent mean otherwise.
+    Per module phi = sum theta_k and L = sum c_k (theta_k/2) / sin(theta_k/2), c_k the
+    node-to-node chord: the arc length of the circle through the nodes (exact for equal
+    joints, a consistent mean otherwise). The base comes from the tail body's pose.
     """
     qpos = np.asarray(qpos, float)
     n, N = params.n_modules, links_per_module
     theta = qpos[8::2].reshape(n, N)
-    step = qpos[7::2].reshape(n, N) + params.rest_length / N
+    u, w = _sides(params, N, qpos[7::2].reshape(n, N))
+    chord = np.sqrt(u * u + w * w + 2 * u * w * np.cos(theta))
     phi = theta.sum(axis=1)
-    length = (step / _tanc(theta / 2)).sum(axis=1)
+    length = (chord / _sinc(theta / 2)).sum(axis=1)
     rot = np.empty(9)
     mujoco.mju_quat2Mat(rot, qpos[3:7] / np.linalg.norm(qpos[3:7]))
     q = np.empty(params.n_dof)
@@ -218,46 +241,53 @@ def reference_from_qpos(
     return q
 
 
+def tendon_chords(params: SnakeParams, N: int, theta: float, slide: float) -> tuple[float, float]:
+    """Site-to-site lengths [m] of actuators 1 and 2 across one joint (module docstring)."""
+    u, w = _sides(params, N, slide)
+    r = params.radius
+    c, sn = math.cos(theta / 2), math.sin(theta / 2)
+    return (
+        math.hypot((u + w) * c + 2 * r * sn, (u - w) * sn),
+        math.hypot((u + w) * c - 2 * r * sn, (u - w) * sn),
+    )
+
+
 def rest_shape_prediction(
     params: SnakeParams, pressures: np.ndarray, links_per_module: int
 ) -> tuple[np.ndarray, np.ndarray]:
     """Bend phi [rad] and extension [m] per module the equality-coupled chain must rest at.
 
-    Solves N d_k(theta, s) = L0 + k_p P_k / K for both actuators of each module (Newton on
-    the exact chord lengths of the module docstring) and maps (theta, s) through
-    :func:`reference_from_qpos`'s definitions.
+    A constant pressure is balanced with zero tendon tension, so N d_k(theta, s) =
+    L0 + k_p P_k / K for both actuators (d_k the exact chords of :func:`tendon_chords`);
+    Newton's method solves for (theta, s) and :func:`reference_from_qpos` maps them.
     """
     p = np.asarray(pressures, float)
     n, N, r = params.n_modules, links_per_module, params.radius
     target = (params.rest_length + params.pressure_gain * p / params.stiffness).reshape(n, 2) / N
     a = params.rest_length / N
-    phi_out, ext_out = np.empty(n), np.empty(n)
+    qpos = np.zeros(7 + 2 * n * N)
+    qpos[3] = 1.0
 
     def chords(x: np.ndarray) -> np.ndarray:
-        th, s = x
-        S = a + s
-        c, sn = math.cos(th / 2), math.sin(th / 2)
-        return np.array(
-            [math.hypot(S * c + 2 * r * sn, s * sn), math.hypot(S * c - 2 * r * sn, s * sn)]
-        )
+        return np.array(tendon_chords(params, N, float(x[0]), float(x[1])))
 
     for j in range(n):
         t1, t2 = target[j]
         x = np.array([(t1 - t2) / (2 * r), 0.5 * (t1 + t2) - a])
         for _ in range(50):
             res = chords(x) - target[j]
+            if np.abs(res).max() < 1e-15:
+                break
             jac = np.empty((2, 2))
             for i in range(2):
                 dx = np.zeros(2)
                 dx[i] = 1e-7
                 jac[:, i] = (chords(x + dx) - chords(x - dx)) / 2e-7
             x = x - np.linalg.solve(jac, res)
-            if np.abs(res).max() < 1e-14:
-                break
-        th, s = x
-        phi_out[j] = N * th
-        ext_out[j] = N * (a + s) / float(_tanc(th / 2)) - params.rest_length
-    return phi_out, ext_out
+        qpos[7 + 2 * j * N : 7 + 2 * (j + 1) * N : 2] = x[1]
+        qpos[8 + 2 * j * N : 8 + 2 * (j + 1) * N : 2] = x[0]
+    q = reference_from_qpos(qpos, params, N)
+    return (q[6::2] - q[7::2]) / (2 * r), 0.5 * (q[6::2] + q[7::2])
 
 
 # -- XML ---------------------------------------------------------------------------------------
@@ -478,7 +508,12 @@ def _build_tree(
         else:
             ET.SubElement(body, "joint", name=f"slide{k}", type="slide", axis="0 0 1")
             ET.SubElement(
-                body, "joint", name=f"hinge{k}", type="hinge", axis="0 -1 0", pos=_v(0, 0, -h)
+                body,
+                "joint",
+                name=f"hinge{k}",
+                type="hinge",
+                axis="0 -1 0",
+                pos=_v(0, 0, -(h + 0.5 * mid_extension(params, N))),
             )
         ET.SubElement(
             body,
