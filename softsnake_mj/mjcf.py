@@ -63,6 +63,7 @@ from .water import native_coefficients
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 SKIN_SPHERE_RADIUS = 5e-4  # m: contact spheres of the native support (only their centres matter)
 COUPLING_FACTOR = 100.0  # equal-joint coupling stiffness / actuator stiffness on a joint
+RELAXATION_STEPS = 10  # steps per actuator relaxation time eta / K, at least
 SAFETY = 0.5  # fraction of the linear stability limit used as the step (nonlinear margin)
 
 
@@ -702,14 +703,20 @@ def stability_limit(
 
 def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
     """The default step [s]: SAFETY times the linear stability limit of
-    :func:`stability_limit`, rounded down to a divisor of 1/30 s so that the paper's 30 Hz
-    outputs fall on steps."""
+    :func:`stability_limit` (the margin covers the unilateral support stiffening when more
+    points submerge on impact: measured, the drop at 0.9 times the limit bounces away, at
+    1.3 times it diverges), at most (eta / K) / RELAXATION_STEPS, rounded down to a divisor
+    of 1/30 s so that the paper's 30 Hz outputs fall on steps."""
     probe = MjcfOptions(
         options.links_per_module, options.coupling, options.water, 1e-3, options.integrator
     )
     model = mujoco.MjModel.from_xml_string(_to_text(_build_tree(params, water, probe, 1e-3, None)))
-    limit = stability_limit(model, params, water, options)
-    return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * SAFETY * limit)))
+    step = SAFETY * stability_limit(model, params, water, options)
+    if params.damping > 0.0:
+        # Accuracy, not stability: resolve the actuators' relaxation time eta / K (47 ms) by
+        # RELAXATION_STEPS steps even where nothing limits stability (no water).
+        step = min(step, params.damping / params.stiffness / RELAXATION_STEPS)
+    return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * step)))
 
 
 def _contact_solref(

@@ -1,0 +1,191 @@
+"""Physics of the MuJoCo backend against what the model predicts."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from custom_model import Gait, Scenario, SimulationError, SnakeParams, WaterParams, scenarios
+from softsnake_mj import MjcfOptions, simulate
+from softsnake_mj.mjcf import _build_tree, _to_text, rest_shape_prediction, stability_limit
+from softsnake_mj.simulate import SnakeModel
+
+REST_PRESSURES = (3.0, 0.0, 2.4, 0.6, 0.5, 2.0)  # bar: the largest bend and two others
+
+
+def _ramp(pressures: tuple[float, ...], rise: float = 0.5) -> Gait:
+    """Pressures eased in over ``rise`` seconds ((1 - cos) ramp): a step would excite joint
+    rates of ~20 rad/s whose O(dt) angular-momentum error leaves the free snake spinning."""
+    target = np.asarray(pressures)
+
+    def f(t: float) -> np.ndarray:
+        return target * 0.5 * (1 - math.cos(math.pi * min(t / rise, 1.0)))
+
+    return Gait.from_function(f, name="ramp")
+
+
+@pytest.mark.parametrize("links", [5, 8])
+def test_rest_shape_under_constant_pressure(links: int) -> None:
+    """Gravity and water off: the tendons settle at L0 + k_p P / K exactly, so the chain rests
+    where the chord equations put it (rest_shape_prediction; the residual is the tendon
+    relaxation after 2.5 s, exp(-50) of the 47 ms time constant, and the slight spin-up
+    the transient leaves: < 1e-4 rad, < 1e-6 m measured ~2e-5 and 1e-7). Against the
+    reference's l = k_p P / K the chain over-bends by phi^3 / (24 N^2) and over-extends by
+    L (phi/N)^2 / 24 (mjcf docstring); the next terms are 3 phi^5 / (640 N^4) (3 % of the
+    first at phi = 2.6, N = 5) and the asymmetry of off-mid steps, so the leading term must
+    predict the discrepancy to 10 % (+ the 1e-4 rad / 1e-6 m residual)."""
+    p = SnakeParams(gravity=0.0)
+    sc = Scenario("rest", p, WaterParams(model="none"), _ramp(REST_PRESSURES), 2.5)
+    tr = simulate(sc, MjcfOptions(links_per_module=links))
+    bend, ext = tr.bend[-1], tr.extension[-1]
+    phi_pred, ext_pred = rest_shape_prediction(p, np.array(REST_PRESSURES), links)
+    np.testing.assert_allclose(bend, phi_pred, atol=1e-4)
+    np.testing.assert_allclose(ext, ext_pred, atol=1e-6)
+    ell = p.pressure_gain * np.array(REST_PRESSURES) / p.stiffness
+    phi_ref = (ell[0::2] - ell[1::2]) / (2 * p.radius)
+    ext_ref = 0.5 * (ell[0::2] + ell[1::2])
+    lead_phi = phi_ref**3 / (24 * links**2)
+    lead_ext = (p.rest_length + ext_ref) * (phi_ref / links) ** 2 / 24
+    assert np.all(np.abs(bend - phi_ref - lead_phi) <= 0.1 * np.abs(lead_phi) + 1e-4)
+    assert np.all(np.abs(ext - ext_ref - lead_ext) <= 0.1 * lead_ext + 1e-6)
+
+
+@pytest.mark.parametrize("water", ["points", "native"])
+def test_free_fall_before_contact(water: str) -> None:
+    """Until the lowest skin row (r sin 252 deg below the base) reaches the surface at
+    t = sqrt(2 (0.3 - 0.951 r) / g) = 0.242 s, "points" falls freely: semi-implicit Euler
+    gives exactly z_n = z0 - g dt^2 n (n + 1) / 2, i.e. z0 - g t^2/2 - g t dt / 2. "native"
+    has MuJoCo's fluid drag everywhere (no free surface): the keel drag k = 62 C_D rho A / 2
+    = 3.1 kg/m, so z = z0 - ln(cosh(t sqrt(g k / M))) M / k, within the same O(dt) bound."""
+    sc = scenarios.drop(duration=0.2)
+    tr = simulate(sc, MjcfOptions(water=water))
+    dt = tr.metadata["solver"]["timestep"]
+    t, z = tr.t, tr.com[:, 2]
+    g, z0 = sc.params.gravity, sc.q0[2]
+    assert not tr.submerged.any()
+    if water == "points":
+        assert np.all(tr.skin_force == 0.0)
+        n = np.rint(t / dt)
+        np.testing.assert_allclose(z, z0 - g * dt * dt * n * (n + 1) / 2, atol=1e-12)
+        assert np.all(np.abs(z - (z0 - g * t * t / 2)) <= g * t * dt / 2 + 1e-12)
+    else:
+        water_p = sc.water
+        k = 62 * 0.5 * water_p.drag_coefficient * water_p.density * water_p.point_area
+        kappa = k / sc.params.total_mass
+        exact = z0 - np.log(np.cosh(t * np.sqrt(g * kappa))) / kappa
+        assert np.all(np.abs(z - exact) <= g * t * dt / 2 + 1e-9)
+        assert np.abs(z[-1] - (z0 - g * t[-1] ** 2 / 2)) > 5e-3  # the drag is really there
+
+
+@pytest.mark.parametrize(("water", "tol"), [("points", 0.005), ("native", 0.02)])
+def test_drop_equilibrium(water: str, tol: float) -> None:
+    """After the drop the total vertical water force carries the weight n m g = 2.943 N, and
+    the snake floats where the reference does (base z 0.0114 m on the 62 lowest points)."""
+    sc = scenarios.drop()
+    tr = simulate(sc, MjcfOptions(water=water))
+    fz = tr.water_force[-1, 2]
+    assert abs(fz / sc.params.weight - 1) < tol
+    assert tr.n_submerged[-1] == 62
+    assert tr.tail[-1, 2] == pytest.approx(0.0114, abs=2e-4)
+
+
+def _swimming_snake(water: str, seconds: float = 0.6) -> SnakeModel:
+    sc = scenarios.gait1(duration=1.0)
+    snake = SnakeModel.build(sc, MjcfOptions(water=water))
+    dt = snake.model.opt.timestep
+    n = int(round(seconds / dt))
+    snake.advance(snake.controls(np.arange(n) * dt), 0.0)
+    return snake
+
+
+def test_points_forces_follow_the_law() -> None:
+    """Mid-swim, the per-point forces are SPEC 4 on the points' positions and velocities
+    (evaluated here independently), the body wrenches MuJoCo receives add up to them, and the
+    reported velocities are the time derivative of the reported positions."""
+    snake = _swimming_snake("points")
+    m, d, w = snake.model, snake.data, snake.scenario.water
+    mujoco.mj_fwdPosition(m, d)
+    mujoco.mj_fwdVelocity(m, d)
+    x, v, force, sub = snake.kernel.point_forces(d)
+    assert sub.sum() >= 40
+    # Independent evaluation of SPEC 4.
+    expected = np.zeros_like(x)
+    for i in np.flatnonzero(x[:, 2] < w.surface_z):
+        drag = -0.5 * w.drag_coefficient * w.density * w.point_area * np.linalg.norm(v[i]) * v[i]
+        support = max(
+            0.0, -w.support_stiffness * (x[i, 2] - w.surface_z) - w.support_damping * v[i, 2]
+        )
+        expected[i] = drag + np.array([0.0, 0.0, support])
+    np.testing.assert_allclose(force, expected, rtol=1e-12, atol=1e-15)
+    assert np.abs(force[:, :2]).max() > 1e-6  # the swimming drag is non-zero
+    # The applied wrenches: same total force and moment about the origin.
+    snake.kernel.step_forces(d)
+    xfrc = d.xfrc_applied[1:]
+    np.testing.assert_allclose(xfrc[:, :3].sum(0), force.sum(0), rtol=1e-10, atol=1e-14)
+    moment = np.cross(d.xipos[1:], xfrc[:, :3]).sum(0) + xfrc[:, 3:].sum(0)
+    np.testing.assert_allclose(moment, np.cross(x, force).sum(0), rtol=1e-10, atol=1e-14)
+    # Velocities: central difference of the positions along qvel (the blend of the two
+    # bodies' rigid velocities is exact at nodes and off by O(h theta') between them:
+    # 2 % of the largest point speed bounds it at N = 5).
+    eps = 1e-6
+    q0, qv = d.qpos.copy(), d.qvel.copy()
+    pos = []
+    for sign in (1.0, -1.0):
+        d.qpos[:] = q0
+        mujoco.mj_integratePos(m, d.qpos, qv, sign * eps)
+        mujoco.mj_fwdPosition(m, d)
+        pos.append(snake.kernel.points(d)[0].reshape(-1, 3))
+    d.qpos[:] = q0
+    fd = (pos[0] - pos[1]) / (2 * eps)
+    assert np.abs(fd - v).max() <= 0.02 * np.abs(v).max()
+
+
+def test_native_forces_are_mujocos() -> None:
+    """The native per-point forces add up to MuJoCo's own: the contact forces (vertical) and
+    the fluid force on the free joint (qfrc_fluid of the translational dofs is the total)."""
+    snake = _swimming_snake("native")
+    m, d = snake.model, snake.data
+    mujoco.mj_forward(m, d)
+    per_point = snake.native_point_forces()
+    contact = np.zeros(3)
+    c6 = np.zeros(6)
+    for i in range(d.ncon):
+        mujoco.mj_contactForce(m, d, i, c6)
+        contact += d.contact[i].frame.reshape(3, 3).T @ c6[:3]
+    total = contact + d.qfrc_fluid[0:3]
+    # 1e-3: MuJoCo's ellipsoid model adds the added-mass terms of the 1-mm spheres (their
+    # virtual mass is 2e-6 kg each), which the per-point report leaves out.
+    np.testing.assert_allclose(per_point.sum(0), total, rtol=1e-3, atol=1e-9)
+    assert np.abs(d.qfrc_fluid[0:2]).max() > 1e-6
+    assert per_point[:, 2].sum() > 0.5 * snake.scenario.params.weight
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("water", ["points", "native"])
+def test_gaits_stay_finite(water: str) -> None:
+    """Both paper gaits at the default step without NaN (Trajectory rejects non-finite data):
+    the full 3 periods for "points", one period for the slower "native"."""
+    for make in (scenarios.gait1, scenarios.gait2):
+        sc = make()
+        if water == "native":
+            sc = dataclasses.replace(sc, duration=sc.gait.period)
+        tr = simulate(sc, MjcfOptions(water=water))
+        assert np.all(np.isfinite(tr.com)) and tr.n_submerged.min() >= 40
+        assert np.abs(tr.bend).max() > 2.0  # the gait really bends the modules
+
+
+def test_divergence_names_the_time() -> None:
+    """Undamped (eta = 0), every tendon spring is explicit and the step limit is the stiffest
+    mode's 2 / omega (0.11 ms here, from the equal-joint couplings); at 3 times it the run
+    blows up within milliseconds, and SimulationError must name the simulated time."""
+    p, w, o = SnakeParams(damping=0.0, gravity=0.0), WaterParams(model="none"), MjcfOptions()
+    model = mujoco.MjModel.from_xml_string(_to_text(_build_tree(p, w, o, 1e-3, None)))
+    dt = 3.0 * stability_limit(model, p, w, o)
+    sc = Scenario("diverge", p, w, Gait.constant((2.0, 1.0) * p.n_modules), 1.0)
+    with pytest.raises(SimulationError, match=r"t = \d") as info:
+        simulate(sc, MjcfOptions(timestep=dt))
+    assert 0.0 < info.value.t < 0.1
