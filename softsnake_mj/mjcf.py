@@ -359,7 +359,7 @@ def _native_geoms(
     wet, the law being linear) and one fluid-drag sphere (n times the point drag at the
     centroid of its keel points); lumping keeps the contact count, MuJoCo's main cost, low."""
     support, drag = native_groups(skin_body, n_sigma, bottom)
-    for kb, row, pts in support:
+    for kb, row, rows in support:
         if kb != k:
             continue
         sphere = ET.SubElement(
@@ -368,7 +368,7 @@ def _native_geoms(
             name=f"support{k}_{row}",
             type="sphere",
             size=_f(SKIN_SPHERE_RADIUS),
-            pos=_v(*skin_local[pts].mean(axis=0)),
+            pos=_v(*skin_local[rows].mean(axis=0)),
             contype="0",
             conaffinity="1",
             condim="1",
@@ -377,24 +377,25 @@ def _native_geoms(
             solimp=_v(coef.impedance, coef.impedance, 0.001, 0.5, 2),
         )
         if contact_solref is not None:
-            sphere.set("solref", _v(*(contact_solref[k] * pts.size)))
-    for kb, pts in drag:
-        if kb != k:
-            continue
-        ET.SubElement(
-            body,
-            "geom",
-            name=f"drag{k}",
-            type="sphere",
-            size=_f(coef.drag_sphere_radius),
-            pos=_v(*skin_local[pts].mean(axis=0)),
-            contype="0",
-            conaffinity="0",
-            group="5",
-            mass="0",
-            fluidshape="ellipsoid",
-            fluidcoef=_v(coef.blunt_drag * pts.size, 0, 0, 0, 0),
-        )
+            sphere.set("solref", _v(*(contact_solref[k] * rows.size)))
+    keel = {kb: pts for kb, pts in drag}
+    pts = keel.get(k)
+    # Every body gets its ellipsoid geom: a body without one would fall back to MuJoCo's
+    # inertia-box fluid model (with N > 10 some nodes carry no skin ring): zero drag there.
+    ET.SubElement(
+        body,
+        "geom",
+        name=f"drag{k}",
+        type="sphere",
+        size=_f(coef.drag_sphere_radius),
+        pos=_v(*(skin_local[pts].mean(axis=0) if pts is not None else (0.0, 0.0, 0.0))),
+        contype="0",
+        conaffinity="0",
+        group="5",
+        mass="0",
+        fluidshape="ellipsoid",
+        fluidcoef=_v(coef.blunt_drag * (pts.size if pts is not None else 0), 0, 0, 0, 0),
+    )
 
 
 def coupling_gains(params: SnakeParams, N: int) -> dict[str, tuple[float, float]]:

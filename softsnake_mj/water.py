@@ -81,6 +81,15 @@ def native_coefficients(water: WaterParams) -> NativeCoefficients:
     )
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of (S, 3) arrays (np.cross is several times slower here)."""
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
+
+
 def points_law(x: np.ndarray, v: np.ndarray, water: WaterParams) -> tuple[np.ndarray, np.ndarray]:
     """SPEC 4 on points x, v (P, 3) [m, m/s]: forces (P, 3) [N] and the submerged mask (P,)."""
     sub = x[:, 2] < water.surface_z
@@ -131,6 +140,11 @@ class SkinKernel:
         self.sin_s = np.sin(geo.sigma)[None, :, None] * geo.radius
         self.n_sigma = geo.sigma.size
         self.gain = 0.5 * water.drag_coefficient * water.density * water.point_area
+        # Hot-path copies: column weights, each ring's hinge angle address, offsets (1, S).
+        self.w0c, self.whc, self.w1c = self.w0[:, None], self.wh[:, None], self.w1[:, None]
+        self.hinge_qpos_ring = self.hinge_qpos[np.minimum(k, geo.nb - 2)]
+        self.rcos = (np.cos(geo.sigma) * geo.radius)[None, :]
+        self.rsin = (np.sin(geo.sigma) * geo.radius)[None, :]
 
     def ring_centres(self, data: mujoco.MjData) -> np.ndarray:
         """Neutral-axis points of the rings (R, 3) [m]: the backbone."""
@@ -172,26 +186,45 @@ class SkinKernel:
         return np.concatenate([f_body, m_body], axis=1)
 
     def step_forces(self, data: mujoco.MjData) -> None:
-        """Evaluate SPEC 4 on the current state and write it to ``data.xfrc_applied``."""
-        w = self.water
+        """Evaluate SPEC 4 on the current state and write it to ``data.xfrc_applied``.
+
+        The hot path: heights of all points first (cheap, ring-level arrays), then positions,
+        velocities and forces of the submerged points only (~62 of 310 while floating).
+        """
+        w, nb = self.water, self.nb
+        xpos = data.xpos[1 : nb + 1]
+        anchor = data.xanchor[self.hinge_ids]
+        out = data.xfrc_applied
         # Ring centres are convex combinations of nodes and anchors: a cheap exact test.
-        low = min(data.xpos[1 : self.nb + 1, 2].min(), data.xanchor[self.hinge_ids, 2].min())
-        if low - self.radius >= w.surface_z:
-            data.xfrc_applied[1 : self.nb + 1] = 0.0
+        if min(xpos[:, 2].min(), anchor[:, 2].min()) - self.radius >= w.surface_z:
+            out[1 : nb + 1] = 0.0
             return
-        pts, vel = self.points(data)
-        z = pts[..., 2]
-        sub = z < w.surface_z
-        if not sub.any():
-            data.xfrc_applied[1 : self.nb + 1] = 0.0
+        k, k1 = self.k, self.k1
+        centre = self.w0c * xpos[k] + self.whc * anchor[k] + self.w1c * xpos[k1]
+        frame = data.xmat[1 : nb + 1][k]  # (R, 9) row-major: columns are the axes
+        ang = self.f * data.qpos[self.hinge_qpos_ring]
+        ca, sa = np.cos(ang), np.sin(ang)
+        xh = ca[:, None] * frame[:, 0::3] + sa[:, None] * frame[:, 2::3]
+        yh = frame[:, 1::3]
+        z = centre[:, 2:3] + self.rcos * xh[:, 2:3] + self.rsin * yh[:, 2:3]
+        ri, si = np.nonzero(z < w.surface_z)
+        if ri.size == 0:
+            out[1 : nb + 1] = 0.0
             return
-        speed = np.sqrt(np.einsum("ijk,ijk->ij", vel, vel))
-        force = (-self.gain * speed)[..., None] * vel
-        force[..., 2] += np.maximum(
-            -w.support_stiffness * (z - w.surface_z) - w.support_damping * vel[..., 2], 0.0
+        rc, rs = self.rcos[0, si, None], self.rsin[0, si, None]
+        pts = centre[ri] + rc * xh[ri] + rs * yh[ri]
+        blend = self.weights[ri]  # (S, nb)
+        vel_c = blend @ data.cvel[1 : nb + 1]  # blended [angular, linear at the c-frame origin]
+        om, rel = vel_c[:, :3], pts - data.subtree_com[1]
+        vel = vel_c[:, 3:] + _cross(om, rel)
+        speed = np.sqrt(np.einsum("ij,ij->i", vel, vel))
+        force = (-self.gain * speed)[:, None] * vel
+        force[:, 2] += np.maximum(
+            -w.support_stiffness * (pts[:, 2] - w.surface_z) - w.support_damping * vel[:, 2], 0.0
         )
-        force *= sub[..., None]
-        data.xfrc_applied[1 : self.nb + 1] = self.body_wrench(data, pts, force)
+        f_body = blend.T @ force
+        out[1 : nb + 1, :3] = f_body
+        out[1 : nb + 1, 3:] = blend.T @ _cross(pts, force) - _cross(data.xipos[1 : nb + 1], f_body)
 
     def point_forces(
         self, data: mujoco.MjData
