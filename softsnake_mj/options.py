@@ -20,8 +20,10 @@ class MjcfOptions:
         links_per_module: rigid links (joint pairs) per soft module, in [2, 32]. The default 5
             puts every skin ring either on a link node or half-way between two (exact Bezier
             midpoints), and bends within the stated discretisation error (see ``mjcf``).
-        coupling: "equality" (joint equality constraints keep the links of a module at equal
-            joint values: constant curvature as the reference) or "free" (tendons only).
+        coupling: "equality" (the links of a module keep equal joint values: constant
+            curvature as the reference; realised by stiff, implicitly damped fixed tendons
+            between consecutive joints, see :func:`softsnake_mj.mjcf.coupling_gains` for why
+            not MuJoCo equality constraints) or "free" (the actuator tendons only).
         water: "points" (the reference's law on the 310 skin points, in numpy at every step),
             "native" (MuJoCo's own contacts and fluid model only, see ``softsnake_mj.water``)
             or "none" (no water, whatever ``WaterParams.model`` says).

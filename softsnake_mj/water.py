@@ -15,22 +15,27 @@ drag can only dissipate).
 
 "Native" water (no Python in the step loop)
 -------------------------------------------
-Support: every skin point carries a tiny frictionless sphere that collides with a plane at the
-surface. MuJoCo's soft contact with constant impedance d (solimp dmin = dmax = d) and direct
-solref (-k, -b) has reference acceleration aref = -(b v + k r) / d and regulariser
-R = (1 - d) / d * A_hat, A_hat the body's translational inverse weight (``body_invweight0``);
-the contact force is f = (aref - a) / R = -(k r + b v) / ((1 - d) A_hat) - a d / ((1 - d) A_hat).
-Choosing k = k_w (1 - d) A_hat and b = c_w (1 - d) A_hat per body gives exactly the reference's
-spring-damper k_w, c_w per submerged point (and no pull, as a contact cannot pull), plus an
-added normal inertia d / (1 - d) of the contact's effective mass (1 % at d = 0.01).
+Support: frictionless spheres collide with a plane at the surface. MuJoCo's soft contact with
+constant impedance d (solimp dmin = dmax = d) and direct solref (-k, -b) has reference
+acceleration aref = -(b v + k r) / d and regulariser R = (1 - d) / d * A_hat, A_hat the body's
+translational inverse weight (``body_invweight0``); the contact force is
+f = (aref - a) / R = -(k r + b v) / ((1 - d) A_hat) - a d / ((1 - d) A_hat). Choosing
+k = n k_w (1 - d) A_hat and b = n c_w (1 - d) A_hat gives a spring-damper n k_w, n c_w that
+cannot pull, plus an added normal inertia d / (1 - d) of the contact's effective mass (1 % at
+d = 0.01). One sphere stands for the n points of one skin row on one body (at their
+centroid): the law is linear, so while its points are wet it gives their exact resultant
+force and moment, with 2 contacts per body instead of ~4 while floating (contacts are
+MuJoCo's main cost here).
 Drag: MuJoCo's ellipsoid fluid model on a sphere of radius a gives the blunt drag
-f = -rho C_blunt (pi a^2) |v| v (no 1/2 factor); C_blunt = C_D A / (2 pi a^2) makes it exactly
-the reference's -1/2 C_D rho A |v| v. Spheres are placed at the two lowest skin rows only (the
-62 points the reference floats on), and slender, angular, Kutta and Magnus coefficients are 0;
-added mass ~ rho (4/3 pi a^3) / 2 = 2e-6 kg per sphere at a = 1 mm is negligible. Limitation:
-MuJoCo's fluid has no free surface, so this drag also acts in the air (the drop falls with a
-drag k = 62 * C_D rho A / 2 = 3.1 kg/m: terminal speed sqrt(m g / k) = 0.97 m/s) and it does
-not follow which points are actually wet when the snake rolls.
+f = -rho C_blunt (pi a^2) |v| v (no 1/2 factor); C_blunt = n C_D A / (2 pi a^2) makes it the
+reference's -1/2 C_D rho A |v| v for n points moving together. One sphere per body stands
+for its n points on the two lowest skin rows (the 62 points the reference floats on), at
+their centroid; slender, angular, Kutta and Magnus coefficients are 0, and the added mass
+~ rho (4/3 pi a^3) / 2 = 2e-6 kg per sphere at a = 1 mm is negligible. Limitations: MuJoCo's
+fluid has no free surface, so this drag also acts in the air (the drop falls with a drag
+k = 62 C_D rho A / 2 = 3.1 kg/m: terminal speed sqrt(m g / k) = 0.97 m/s, where the reference
+reaches the water at 2.4 m/s) and it does not follow which points are wet when the snake
+rolls; and lumping drops the drag moment of a body's rotation about its keel centroid.
 """
 
 from __future__ import annotations

@@ -90,7 +90,12 @@ def test_drop_equilibrium(water: str, tol: float) -> None:
     fz = tr.water_force[-1, 2]
     assert abs(fz / sc.params.weight - 1) < tol
     assert tr.n_submerged[-1] == 62
-    assert tr.tail[-1, 2] == pytest.approx(0.0114, abs=2e-4)
+    # Floating flat on the 62 lowest points (r sin 252 deg below the axis), each a spring
+    # k_w: the base sits at r |sin 252| - n m g / (62 k_w) = 0.011413 m; within 1 % of the
+    # 0.47 mm depth this checks the native contact stiffness derivation too.
+    depth = sc.params.weight / (62 * sc.water.support_stiffness)
+    z_float = sc.water.surface_z + sc.params.radius * abs(math.sin(math.radians(252))) - depth
+    assert abs(tr.tail[-1, 2] - z_float) < 0.01 * depth
 
 
 def _swimming_snake(water: str, seconds: float = 0.6) -> SnakeModel:
@@ -189,3 +194,27 @@ def test_divergence_names_the_time() -> None:
     with pytest.raises(SimulationError, match=r"t = \d") as info:
         simulate(sc, MjcfOptions(timestep=dt))
     assert 0.0 < info.value.t < 0.1
+
+
+def test_equality_coupling_keeps_modules_even() -> None:
+    """During gait 1 the equal-joint couplings (100 times the actuators' joint stiffness)
+    hold each module's hinges within 1 % of the largest hinge angle (measured 0.2 %) and its
+    slides within 10 um; "free" coupling has no stiffness against zigzag and spreads far
+    wider (measured: radians), which is what the coupling is for."""
+    spreads = {}
+    for coupling in ("equality", "free"):
+        snake = SnakeModel.build(scenarios.gait1(duration=2.0), MjcfOptions(coupling=coupling))
+        dt, n_links = snake.model.opt.timestep, snake.options.links_per_module
+        ctrl = snake.controls(np.arange(int(round(2.0 / dt))) * dt)
+        hinge = slide = largest = 0.0
+        for i in range(0, len(ctrl), 30):
+            snake.advance(ctrl[i : i + 30], i * dt)
+            th = snake.data.qpos[8::2].reshape(-1, n_links)
+            sl = snake.data.qpos[7::2].reshape(-1, n_links)
+            hinge = max(hinge, np.ptp(th, axis=1).max())
+            slide = max(slide, np.ptp(sl, axis=1).max())
+            largest = max(largest, np.abs(th).max())
+        spreads[coupling] = (hinge, slide, largest)
+    hinge, slide, largest = spreads["equality"]
+    assert hinge < 0.01 * largest and slide < 1e-5
+    assert spreads["free"][0] > 10 * hinge
