@@ -12,8 +12,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[dev]"
 	touch $(STAMP)
 
+# Until the cross-validation report (issue 4) exists, the main job runs the paper's three
+# studies on the reference model and saves their trajectories under out/.
 demo: $(STAMP)
-	$(BIN)/softsnake paper --out out/
+	for s in drop gait1 gait2; do $(BIN)/softsnake simulate --backend reference --scenario $$s --out out/$$s-reference.npz || exit 1; done
 
 test: $(STAMP)
 	$(BIN)/ruff check .
