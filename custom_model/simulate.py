@@ -37,7 +37,6 @@ class SolverOptions:
         analytic_jacobian: give the solver the approximate analytic Jacobian (else finite
             differences by scipy).
         max_step: largest solver step [s].
-        max_speed: any skin point faster than this is treated as divergence [m/s].
     """
 
     method: str = "BDF"
@@ -47,7 +46,6 @@ class SolverOptions:
     series_terms: int = DEFAULT_SERIES_TERMS
     analytic_jacobian: bool = True
     max_step: float = math.inf
-    max_speed: float = 100.0
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:

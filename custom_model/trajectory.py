@@ -6,7 +6,7 @@ import json
 import math
 import os
 import tempfile
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -143,9 +143,6 @@ class Trajectory:
             meta = json.loads(str(data["__meta__"]))
             arrays = {name: data[name] for name in ARRAY_FIELDS}
         return cls(**arrays, backend=meta["backend"], metadata=meta["metadata"])
-
-    def field_names(self) -> list[str]:
-        return [f.name for f in fields(self)]
 
 
 def _json_default(obj: Any) -> Any:
