@@ -1,7 +1,7 @@
 """Environment steps per second of the default task: ``python benchmarks/env.py``.
 
-Measures ``soft_snake/swim`` (the suite's defaults: "points" water, 5 links per module,
-tau = 0.2 s) with uniformly random actions in [-1, 1]:
+Measures ``soft_snake/swim`` (the suite's defaults: "points" water, ``MjcfOptions()``'s links
+per module, tau = 0.2 s) with uniformly random actions in [-1, 1]:
 - the dm_control environment, single thread (control steps of 1/30 s per second of wall time);
 - the Gymnasium env (``SoftSnake-Swim-v0``), single thread;
 - a 2-env ``SyncVectorEnv`` and a 2-env ``AsyncVectorEnv`` (steps of each env, summed);

@@ -1,13 +1,15 @@
 """Speed of the MuJoCo backend: ``python benchmarks/mujoco.py``.
 
 On the paper's gait 1 from its floating start, all ratios measured in one run:
-- "numpy": the "points" water on the numpy law path (the default before issue 12);
-- "default": ``MjcfOptions()`` (the same model, the law compiled: ``law_path="plugin"``);
-- "fast": ``MjcfOptions.fast()`` (fixed actuators, Euler 1/240 s, the plugin);
-- "accurate": ``MjcfOptions.accurate()``; "candidate": the fast set with 10 links at the
-  derived step (the accuracy of "accurate" in the table of ``benchmarks/mujoco_tradeoff.py``);
-- "native": MuJoCo's built-ins at the default options, and "native-fast" with the fast set's
-  mechanism (fixed actuators, Euler: no fluid derivatives);
+- "numpy": the default model with the "points" law on the numpy path (its oracle);
+- "default": ``MjcfOptions()`` (10 links, fixed actuators, Euler, the root in the middle, the
+  start refined, the law compiled in the plugin);
+- "before": the mechanism the defaults replaced (5 links, spatial tendons, implicitfast, tail
+  root, no refined start), the law compiled;
+- "fast": ``MjcfOptions.fast()`` (5 links at 1/240 s); "accurate": ``MjcfOptions.accurate()``;
+- "native": MuJoCo's built-ins at the default options; "native-5" with 5 links,
+  "native-before" with the mechanism before, "native-discrete" 5 links under "discrete" at
+  1/60 s;
 for each: single thread ``softsnake_mj.simulate`` end to end on the whole gait 1 (37.7 s, outputs
 at 30 Hz) and the bare step loop over 4 s (steps per second, real-time factor = simulated /
 wall time); and a batch of 8 rollouts of 4 s on
@@ -100,15 +102,28 @@ def batch_points(sc, options: MjcfOptions) -> float:
     return BATCH * SECONDS / (time.perf_counter() - start)
 
 
+# The mechanism before issue 12 (5 links, spatial tendons, implicitfast, tail root, no refined
+# start), with the law compiled: what the defaults replaced.
+BEFORE = dict(
+    links_per_module=5,
+    actuation="spatial",
+    integrator="implicitfast",
+    root="tail",
+    transient_substeps=1,
+)
+
 VARIANTS = {
     "numpy": MjcfOptions(law_path="numpy"),
     "default": MjcfOptions(),
+    "before": MjcfOptions(**BEFORE),
     "fast": MjcfOptions.fast(),
     "accurate": MjcfOptions.accurate(),
-    "candidate": MjcfOptions.fast(links_per_module=10, timestep=None),
     "native": MjcfOptions(water="native"),
-    "native-fast": MjcfOptions(water="native", actuation="fixed", integrator="Euler"),
-    "native-discrete": MjcfOptions(water="native", integrator="discrete", timestep=FAST_STEP),
+    "native-5": MjcfOptions(water="native", links_per_module=5),
+    "native-before": MjcfOptions(water="native", **BEFORE),
+    "native-discrete": MjcfOptions(
+        water="native", links_per_module=5, integrator="discrete", timestep=FAST_STEP
+    ),
 }
 
 
@@ -139,7 +154,7 @@ def main() -> None:
                 flush=True,
             )
     print("targets on 2 cores: default >= 50x; native >= 100x single, >= 150x batched")
-    print("native-discrete = integrator 'discrete' at 1/60 s (stable, ~28 % speed error)")
+    print("native-discrete = 5 links, integrator 'discrete' at 1/60 s (stable, inaccurate)")
 
 
 if __name__ == "__main__":

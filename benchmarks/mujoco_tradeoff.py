@@ -29,53 +29,33 @@ from custom_model.errors import SimulationError  # noqa: E402
 from custom_model.simulate import simulate as reference  # noqa: E402
 from softsnake_mj import MjcfOptions, simulate  # noqa: E402
 
-FIXED = dict(actuation="fixed", integrator="Euler", law_path="plugin")
+# Every row names its whole mechanism: BEFORE is the one the defaults replaced in issue 12
+# (5 links, spatial tendons, implicitfast, tail root, no refined start).
+BEFORE = dict(
+    links_per_module=5,
+    actuation="spatial",
+    integrator="implicitfast",
+    root="tail",
+    transient_substeps=1,
+)
+FIXED = dict(BEFORE, actuation="fixed", integrator="Euler")
 MID = dict(FIXED, root="middle")
 CONFIGS: list[tuple[str, dict]] = [
-    ("spatial numpy (old default)", dict(law_path="numpy")),
-    ("spatial plugin (default)", {}),
-    ("spatial plugin middle +tr", dict(law_path="plugin", root="middle", transient_substeps=8)),
-    ("fixed implicitfast (derived)", dict(actuation="fixed", law_path="plugin")),
+    ("before, numpy law", dict(BEFORE, law_path="numpy")),
+    ("before, plugin", BEFORE),
+    ("before, middle +tr", dict(BEFORE, root="middle", transient_substeps=8)),
+    ("fixed implicitfast (derived)", dict(BEFORE, actuation="fixed")),
     ("fixed Euler 1/240", dict(FIXED, timestep=1 / 240)),
     ("fixed Euler 1/240 +tr", dict(FIXED, timestep=1 / 240, transient_substeps=16)),
-    ("fixed Euler 1/240 +tr middle", dict(MID, timestep=1 / 240, transient_substeps=16)),
+    ("fixed Euler 1/240 +tr middle (fast)", dict(MID, timestep=1 / 240, transient_substeps=16)),
     ("fixed Euler 1/480 +tr middle", dict(MID, timestep=1 / 480, transient_substeps=8)),
-    (
-        "8 links 1/360 +tr middle",
-        dict(MID, timestep=1 / 360, links_per_module=8, transient_substeps=12),
-    ),
-    (
-        "10 links 1/240 +tr middle",
-        dict(MID, timestep=1 / 240, links_per_module=10, transient_substeps=16),
-    ),
-    (
-        "10 links 1/360 +tr middle",
-        dict(MID, timestep=1 / 360, links_per_module=10, transient_substeps=12),
-    ),
-    (
-        "10 links 1/480 +tr middle",
-        dict(MID, timestep=1 / 480, links_per_module=10, transient_substeps=8),
-    ),
-    (
-        "10 links 1/960 +tr middle",
-        dict(MID, timestep=1 / 960, links_per_module=10, transient_substeps=8),
-    ),
-    ("10 links derived +tr middle", dict(MID, links_per_module=10, transient_substeps=16)),
+    ("8 links derived +tr middle", dict(MID, links_per_module=8, transient_substeps=16)),
+    ("10 links 1/300 +tr middle", dict(MID, timestep=1 / 300, links_per_module=10)),
+    ("10 links derived +tr middle (default)", {}),
+    ("10 links 1/960 +tr8 middle (accurate)", dict(MID, timestep=1 / 960, links_per_module=10)),
+    ("native before", dict(BEFORE, water="native")),
+    ("native 5 links", dict(water="native", links_per_module=5)),
     ("native (default)", dict(water="native")),
-    (
-        "native fixed Euler middle",
-        dict(water="native", actuation="fixed", integrator="Euler", root="middle"),
-    ),
-    (
-        "native fixed Euler middle 10 links",
-        dict(
-            water="native",
-            actuation="fixed",
-            integrator="Euler",
-            root="middle",
-            links_per_module=10,
-        ),
-    ),
 ]
 
 
@@ -99,7 +79,7 @@ def row(name: str, options: MjcfOptions, refs: dict) -> str:
     step = f"1/{1 / dt:.0f}" if dt else "-"
     rtf = f"{min(rtfs):6.1f}" if rtfs else "     -"
     fails = " fails " + ",".join(failed) if failed else " all verdicts pass"
-    return f"{name:32s} {step:>7s} {rtf}x  " + " ".join(cells) + fails
+    return f"{name:38s} {step:>7s} {rtf}x  " + " ".join(cells) + fails
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -115,7 +95,7 @@ def main(argv: list[str] | None = None) -> None:
         refs[g] = (sc, reference(sc))
     picks = [int(i) for i in args.only.split(",")] if args.only else range(len(CONFIGS))
     head = "   ".join(f"{g}: speed  head    com   " for g in refs)
-    print(f"   {'configuration':32s} {'step':>7s} {'rtf':>7s}  {head}")
+    print(f"   {'configuration':38s} {'step':>7s} {'rtf':>7s}  {head}")
     print("(speed: MuJoCo / reference; head, com: RMS path distance / body length)")
     for i in picks:
         name, kw = CONFIGS[i]

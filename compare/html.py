@@ -23,6 +23,7 @@ table { border-collapse: collapse; margin: 0.6em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 3px 8px; text-align: right; }
 th { background: #f2f2f2; } td.l, th.l { text-align: left; }
 .pass { color: #1a7f37; font-weight: 600; } .fail { color: #cf222e; font-weight: 600; }
+.deviation { color: #9a6700; font-weight: 600; }
 .note { color: #555; font-size: 0.9em; } img { max-width: 100%; }
 code { background: #f5f5f5; padding: 0 3px; }
 """

@@ -29,16 +29,14 @@ at joint rates of ~20 rad/s, where first-order momentum errors are largest.</p>
 """
 
 
-def _verdict(passed: bool) -> str:
-    return '<span class="pass">PASS</span>' if passed else '<span class="fail">FAIL</span>'
+def _verdict(passed: bool | str) -> str:
+    """A verdict badge: True/False, or a Report.verdict ("PASS", "DEVIATION", "FAIL")."""
+    tag = passed if isinstance(passed, str) else ("PASS" if passed else "FAIL")
+    return f'<span class="{_cls(None, None, tag)}">{tag}</span>'
 
 
 def _cls(row, col, value) -> str | None:
-    if value == "PASS":
-        return "pass"
-    if value == "FAIL":
-        return "fail"
-    return None
+    return {"PASS": "pass", "FAIL": "fail", "DEVIATION": "deviation"}.get(value)
 
 
 def metric_rows(metrics: list[Metric]) -> list[list]:
@@ -71,7 +69,7 @@ def summary_section(cv: CrossValidation) -> str:
                 len(r.metrics) - n_fail,
                 n_fail,
                 ", ".join(r.failed) or "-",
-                "PASS" if r.passed else "FAIL",
+                r.verdict,
             ]
         )
     for water, m in cv.ranking.items():
@@ -98,10 +96,23 @@ def summary_section(cv: CrossValidation) -> str:
     )
 
 
+def _deviation_note(r: Report) -> str:
+    """Why a DEVIATION report fails where it does (compare.deviations), or nothing."""
+    d = r.deviation
+    if d is None:
+        return ""
+    return (
+        f'<p class="deviation">Documented deviation of the {esc(d.mode)} water on '
+        f"{esc(d.scenario)}: {esc(', '.join(r.failed))} fail by design. {esc(d.why)} "
+        f"({esc(d.doc)}).</p>"
+    )
+
+
 def report_section(r: Report, videos: dict[str, str]) -> str:
     s = r.scenario
     parts = [
-        f'<h2 id="{esc(r.label)}">{esc(r.label)}: {_verdict(r.passed)}</h2>',
+        f'<h2 id="{esc(r.label)}">{esc(r.label)}: {_verdict(r.verdict)}</h2>',
+        _deviation_note(r),
         f"<p>Scenario <code>{esc(s.name)}</code>, {s.duration:.2f} s, gait "
         f"<code>{esc(s.gait.name)}</code>; water law <code>{esc(r.law)}</code> on both "
         f"backends; MuJoCo {r.options.links_per_module} links per module, "

@@ -14,6 +14,7 @@ from custom_model.trajectory import Trajectory
 from softsnake_mj.options import MjcfOptions
 
 from . import backends
+from .deviations import Deviation, deviation_of
 from .metrics import Metric, all_metrics, ranking_metric, skipped_metrics, speed_metric_name
 
 
@@ -67,6 +68,20 @@ class Report:
         return all(m.passed for m in self.metrics)
 
     @property
+    def deviation(self) -> Deviation | None:
+        """The documented deviation that explains every failing metric, if one does
+        (:mod:`compare.deviations`); the report still does not pass."""
+        return deviation_of(self.mode, self.scenario.name, self.failed)
+
+    @property
+    def verdict(self) -> str:
+        """The report's verdict: PASS, DEVIATION (fails only where a documented deviation
+        says it must) or FAIL."""
+        if self.passed:
+            return "PASS"
+        return "DEVIATION" if self.deviation is not None else "FAIL"
+
+    @property
     def failed(self) -> list[str]:
         """Names of the metrics that fail."""
         return [m.name for m in self.metrics if not m.passed]
@@ -83,6 +98,7 @@ class Report:
             "scenario": self.scenario.describe(),
             "mujoco_options": dataclasses.asdict(self.options),
             "passed": self.passed,
+            "verdict": self.verdict,
             "failed": self.failed,
             "metrics": {m.name: m.to_dict() for m in self.metrics},
             "wall_s": self.wall,
@@ -188,11 +204,19 @@ class CrossValidation:
 
     @property
     def passed(self) -> bool:
-        return all(r.passed for r in self.reports) and all(m.passed for m in self.ranking.values())
+        """Every report passes or deviates only as documented, and every ranking passes."""
+        reports = all(r.verdict != "FAIL" for r in self.reports)
+        return reports and all(m.passed for m in self.ranking.values())
+
+    @property
+    def deviations(self) -> dict[str, Deviation]:
+        """The reports shown as DEVIATION, by label."""
+        return {r.label: r.deviation for r in self.reports if r.verdict == "DEVIATION"}
 
     def to_dict(self) -> dict[str, Any]:
         d = {
             "passed": self.passed,
+            "deviations": {k: dataclasses.asdict(d) for k, d in self.deviations.items()},
             "reports": {r.label: r.to_dict() for r in self.reports},
             "ranking": {w: m.to_dict() for w, m in self.ranking.items()},
             "convergence": None if self.convergence is None else self.convergence.to_dict(),
@@ -207,9 +231,10 @@ class CrossValidation:
         """One line per report and ranking: PASS/FAIL and the failing metrics."""
         lines = []
         for r in self.reports:
-            tag = "PASS" if r.passed else "FAIL"
             extra = "" if r.passed else "  failing: " + ", ".join(r.failed)
-            lines.append(f"  {tag}  {r.label:<16}{extra}")
+            if r.deviation is not None:
+                extra += f" (documented deviation: {r.deviation.why} {r.deviation.doc})"
+            lines.append(f"  {r.verdict:<4}  {r.label:<16}{extra}")
         for water, m in self.ranking.items():
             tag = "PASS" if m.passed else "FAIL"
             lines.append(f"  {tag}  ranking/{water:<8} gait 1 vs gait 2 ranked alike: {m.passed}")

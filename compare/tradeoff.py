@@ -1,9 +1,10 @@
 """Accuracy against speed (issue 12): error against real-time factor for MuJoCo configurations.
 
 :data:`CONFIGS` lists the configurations tried: the defaults of the day for each water mode,
-links per module 2 / 10, the step halved, other integrators, and the mechanism options
-``MjcfOptions`` exposes (fixed actuator tendons, the root in the middle, the refined start, the
-compiled law plugin, and its ``fast`` / ``accurate`` presets). Each runs the paper's gait 1 and a
+the mechanism they replaced ("before": 5 links, spatial tendons, implicitfast, tail root, no
+refined start), 5 and 8 links per module, the step halved, and one default mechanism option
+at a time undone (spatial actuator tendons, the tail root, no refined start, the numpy law
+path), and the ``fast`` / ``accurate`` presets. Each runs the paper's gait 1 and a
 fast gait (omega 2 rad/s) against one reference trajectory per gait; a point's error is the
 speed error of the envelope (:func:`compare.envelope.speed_error`) and the head path RMS, its
 speed MuJoCo's real-time factor (simulated / wall seconds of the stepping, from the trajectory's
@@ -51,21 +52,30 @@ def _c(label: str, **fields: object) -> Config:
     return Config(label, tuple(fields.items()))
 
 
+# The mechanism MjcfOptions had before issue 12 (spatial actuator tendons, implicitfast, the
+# root at the tail, no refined start), kept as a row: what the defaults replaced.
+_BEFORE = dict(
+    links_per_module=5,
+    actuation="spatial",
+    integrator="implicitfast",
+    root="tail",
+    transient_substeps=1,
+)
+
 CONFIGS: tuple[Config, ...] = (
     _c("points default", water="points"),
     _c("native default", water="native"),
-    _c("points 2 links", water="points", links_per_module=2),
-    _c("points 10 links", water="points", links_per_module=10),
-    _c("native 2 links", water="native", links_per_module=2),
-    _c("native 10 links", water="native", links_per_module=10),
+    _c("points before", water="points", **_BEFORE),
+    _c("native before", water="native", **_BEFORE),
+    _c("points 5 links", water="points", links_per_module=5),
+    _c("points 8 links", water="points", links_per_module=8),
+    _c("native 5 links", water="native", links_per_module=5),
     Config("points half step", (("water", "points"),), half_step=True),
     Config("native half step", (("water", "native"),), half_step=True),
-    _c("points implicit", water="points", integrator="implicit"),
-    _c("points fixed+Euler", water="points", actuation="fixed", integrator="Euler"),
-    _c("points root middle", water="points", root="middle"),
-    _c("points start x16", water="points", transient_substeps=16),
-    _c("points plugin", water="points", law_path="plugin"),
-    _c("native fixed+middle", water="native", actuation="fixed", root="middle"),
+    _c("points spatial", water="points", actuation="spatial", integrator="implicitfast"),
+    _c("points tail root", water="points", root="tail"),
+    _c("points start x1", water="points", transient_substeps=1),
+    _c("points numpy law", water="points", law_path="numpy"),
     Config("fast preset", (("water", "points"),), preset="fast"),
     Config("accurate preset", (("water", "points"),), preset="accurate"),
 )

@@ -1,13 +1,21 @@
-<mujoco model="soft_snake_3x5_native_equality">
+<mujoco model="soft_snake_3x10_native_equality">
   <compiler angle="radian" autolimits="true" />
-  <option timestep="0.00416666666667" integrator="implicitfast" gravity="0 0 -9.81" density="1000" viscosity="0" />
+  <option timestep="0.00416666666667" integrator="Euler" gravity="0 0 -9.81" solver="CG" density="1000" viscosity="0">
+    <flag island="disable" midphase="disable" />
+  </option>
   <size memory="8M" />
   <default>
     <default class="slide">
-      <joint type="slide" axis="0 0 1" />
+      <joint type="slide" axis="0 0 1" damping="1800" />
     </default>
     <default class="hinge">
-      <joint type="hinge" axis="0 -1 0" pos="0 0 -0.01825" />
+      <joint type="hinge" axis="0 -1 0" pos="0 0 -0.009125" damping="0.28125" />
+    </default>
+    <default class="slide_rev">
+      <joint type="slide" axis="0 0 -1" damping="1800" />
+    </default>
+    <default class="hinge_rev">
+      <joint type="hinge" axis="0 1 0" pos="0 0 0.005875" damping="0.28125" />
     </default>
     <default class="link">
       <geom type="capsule" size="0.0125" material="skin" contype="0" conaffinity="0" group="1" mass="0" />
@@ -19,14 +27,14 @@
       <site size="0.0015" rgba="0.9 0.9 0.9 1" group="2" />
     </default>
     <default class="actuator">
-      <tendon stiffness="1900" damping="90" springlength="0.15" width="0.002" />
+      <tendon stiffness="1900" damping="0" springlength="0" width="0.002" />
       <general gainprm="41.1666666667" ctrlrange="0 3" />
     </default>
     <default class="even_slide">
-      <tendon stiffness="380000" damping="18000" springlength="0" />
+      <tendon stiffness="114000" damping="0" springlength="0" />
     </default>
     <default class="even_hinge">
-      <tendon stiffness="59.375" damping="2.8125" springlength="0" />
+      <tendon stiffness="17.8125" damping="0" springlength="0" />
     </default>
     <default class="support">
       <geom type="sphere" contype="0" mass="0" size="0.0005" conaffinity="1" condim="1" group="4" solimp="0.01 0.01 0.001 0.5 2" />
@@ -39,202 +47,152 @@
     <material name="skin" rgba="0.85 0.45 0.2 1" />
   </asset>
   <worldbody>
-    <body name="link0" pos="0 0 0" quat="0.5 0.5 0.5 0.5">
+    <body name="link15" pos="0.225 0 0" quat="0.5 0.5 0.5 0.5">
       <freejoint name="base" />
-      <inertial pos="0 0 0.0075" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
-      <geom name="capsule0" class="link" fromto="0 0 0 0 0 0.015" />
-      <site name="act1_0" class="actuator_site" pos="0.0125 0 0" />
-      <site name="act2_0" class="actuator_site" pos="-0.0125 0 0" />
-      <site name="skin0" class="skin" pos="0.0125 0 0" />
-      <site name="skin1" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-      <site name="skin2" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-      <site name="skin3" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-      <site name="skin4" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-      <site name="skin5" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-      <site name="skin6" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-      <site name="skin7" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-      <site name="skin8" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-      <site name="skin9" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-      <site name="skin10" class="skin" pos="0.0125 0 0.015" />
-      <site name="skin11" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-      <site name="skin12" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-      <site name="skin13" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-      <site name="skin14" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-      <site name="skin15" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-      <site name="skin16" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-      <site name="skin17" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-      <site name="skin18" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-      <site name="skin19" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-      <geom name="support0_0" class="support" pos="0.0125 0 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_1" class="support" pos="0.0101127124297 0.00734731565366 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_2" class="support" pos="0.00386271242969 0.0118882064537 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_3" class="support" pos="-0.00386271242969 0.0118882064537 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_4" class="support" pos="-0.0101127124297 0.00734731565366 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_5" class="support" pos="-0.0125 1.53080849893e-18 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_6" class="support" pos="-0.0101127124297 -0.00734731565366 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="support0_9" class="support" pos="0.0101127124297 -0.00734731565366 0.0075" solref="-11977.8971614 -119.778971614" />
-      <geom name="drag0" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0.0075" fluidcoef="63.6619772368 0 0 0 0" />
-      <body name="link1" pos="0 0 0.03">
-        <joint name="slide1" class="slide" />
-        <joint name="hinge1" class="hinge" />
-        <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-        <geom name="capsule1" class="link" fromto="0 0 -0.015 0 0 0.015" />
-        <site name="act1_1" class="actuator_site" pos="0.0125 0 0" />
-        <site name="act2_1" class="actuator_site" pos="-0.0125 0 0" />
-        <site name="skin20" class="skin" pos="0.0125 0 0" />
-        <site name="skin21" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-        <site name="skin22" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-        <site name="skin23" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-        <site name="skin24" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-        <site name="skin25" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-        <site name="skin26" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-        <site name="skin27" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-        <site name="skin28" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-        <site name="skin29" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-        <geom name="support1_0" class="support" pos="0.0125 0 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="support1_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-3044.22991459 -30.4422991459" />
-        <geom name="drag1" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
-        <body name="link2" pos="0 0 0.03">
-          <joint name="slide2" class="slide" />
-          <joint name="hinge2" class="hinge" />
-          <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-          <geom name="capsule2" class="link" fromto="0 0 -0.015 0 0 0.015" />
-          <site name="act1_2" class="actuator_site" pos="0.0125 0 0" />
-          <site name="act2_2" class="actuator_site" pos="-0.0125 0 0" />
-          <site name="skin30" class="skin" pos="0.0125 0 -0.015" />
-          <site name="skin31" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-          <site name="skin32" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-          <site name="skin33" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-          <site name="skin34" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-          <site name="skin35" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-          <site name="skin36" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-          <site name="skin37" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-          <site name="skin38" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-          <site name="skin39" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-          <site name="skin40" class="skin" pos="0.0125 0 0" />
-          <site name="skin41" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-          <site name="skin42" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-          <site name="skin43" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-          <site name="skin44" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-          <site name="skin45" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-          <site name="skin46" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-          <site name="skin47" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-          <site name="skin48" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-          <site name="skin49" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-          <site name="skin50" class="skin" pos="0.0125 0 0.015" />
-          <site name="skin51" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-          <site name="skin52" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-          <site name="skin53" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-          <site name="skin54" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-          <site name="skin55" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-          <site name="skin56" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-          <site name="skin57" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-          <site name="skin58" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-          <site name="skin59" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-          <geom name="support2_0" class="support" pos="0.0125 0 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_1" class="support" pos="0.0101127124297 0.00734731565366 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_2" class="support" pos="0.00386271242969 0.0118882064537 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_3" class="support" pos="-0.00386271242969 0.0118882064537 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_4" class="support" pos="-0.0101127124297 0.00734731565366 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_5" class="support" pos="-0.0125 1.53080849893e-18 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_6" class="support" pos="-0.0101127124297 -0.00734731565366 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_8" class="support" pos="0.00386271242969 -0.0118882064537 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="support2_9" class="support" pos="0.0101127124297 -0.00734731565366 2.31296463464e-18" solref="-8830.11397069 -88.3011397069" />
-          <geom name="drag2" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.31296463464e-18" fluidcoef="95.4929658551 0 0 0 0" />
-          <body name="link3" pos="0 0 0.03">
-            <joint name="slide3" class="slide" />
-            <joint name="hinge3" class="hinge" />
-            <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-            <geom name="capsule3" class="link" fromto="0 0 -0.015 0 0 0.015" />
-            <site name="act1_3" class="actuator_site" pos="0.0125 0 0" />
-            <site name="act2_3" class="actuator_site" pos="-0.0125 0 0" />
-            <site name="skin60" class="skin" pos="0.0125 0 1.33226762955e-17" />
-            <site name="skin61" class="skin" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" />
-            <site name="skin62" class="skin" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" />
-            <site name="skin63" class="skin" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" />
-            <site name="skin64" class="skin" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" />
-            <site name="skin65" class="skin" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" />
-            <site name="skin66" class="skin" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-            <site name="skin67" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-            <site name="skin68" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-            <site name="skin69" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-            <geom name="support3_0" class="support" pos="0.0125 0 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_1" class="support" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_2" class="support" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_3" class="support" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_4" class="support" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_5" class="support" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_6" class="support" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="support3_9" class="support" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-2884.18175172 -28.8418175172" />
-            <geom name="drag3" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
-            <body name="link4" pos="0 0 0.03">
-              <joint name="slide4" class="slide" />
-              <joint name="hinge4" class="hinge" />
-              <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-              <geom name="capsule4" class="link" fromto="0 0 -0.015 0 0 0.015" />
-              <site name="act1_4" class="actuator_site" pos="0.0125 0 0" />
-              <site name="act2_4" class="actuator_site" pos="-0.0125 0 0" />
-              <site name="skin70" class="skin" pos="0.0125 0 -0.015" />
-              <site name="skin71" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-              <site name="skin72" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-              <site name="skin73" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-              <site name="skin74" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-              <site name="skin75" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-              <site name="skin76" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-              <site name="skin77" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-              <site name="skin78" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-              <site name="skin79" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-              <site name="skin80" class="skin" pos="0.0125 0 0" />
-              <site name="skin81" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-              <site name="skin82" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-              <site name="skin83" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-              <site name="skin84" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-              <site name="skin85" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-              <site name="skin86" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-              <site name="skin87" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-              <site name="skin88" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-              <site name="skin89" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-              <site name="skin90" class="skin" pos="0.0125 0 0.015" />
-              <site name="skin91" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-              <site name="skin92" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-              <site name="skin93" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-              <site name="skin94" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-              <site name="skin95" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-              <site name="skin96" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-              <site name="skin97" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-              <site name="skin98" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-              <site name="skin99" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-              <geom name="support4_0" class="support" pos="0.0125 0 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_1" class="support" pos="0.0101127124297 0.00734731565366 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_2" class="support" pos="0.00386271242969 0.0118882064537 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_3" class="support" pos="-0.00386271242969 0.0118882064537 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_4" class="support" pos="-0.0101127124297 0.00734731565366 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_5" class="support" pos="-0.0125 1.53080849893e-18 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_6" class="support" pos="-0.0101127124297 -0.00734731565366 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_7" class="support" pos="-0.00386271242969 -0.0118882064537 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_8" class="support" pos="0.00386271242969 -0.0118882064537 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="support4_9" class="support" pos="0.0101127124297 -0.00734731565366 4.62592926927e-18" solref="-8512.02795947 -85.1202795947" />
-              <geom name="drag4" class="drag" pos="-1.95156391047e-18 -0.0118882064537 4.62592926927e-18" fluidcoef="95.4929658551 0 0 0 0" />
-              <body name="link5" pos="0 0 0.03">
-                <joint name="slide5" class="slide" />
-                <joint name="hinge5" class="hinge" />
-                <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                <geom name="capsule5" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                <site name="act1_5" class="actuator_site" pos="0.0125 0 0" />
-                <site name="act2_5" class="actuator_site" pos="-0.0125 0 0" />
+      <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+      <geom name="capsule15" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+      <site name="act1_15" class="actuator_site" pos="0.0125 0 0" />
+      <site name="act2_15" class="actuator_site" pos="-0.0125 0 0" />
+      <site name="skin150" class="skin" pos="0.0125 0 0" />
+      <site name="skin151" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+      <site name="skin152" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+      <site name="skin153" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+      <site name="skin154" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+      <site name="skin155" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+      <site name="skin156" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+      <site name="skin157" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+      <site name="skin158" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+      <site name="skin159" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+      <geom name="support15_0" class="support" pos="0.0125 0 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="support15_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
+      <geom name="drag15" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+      <body name="link14" pos="0 0 -0.015">
+        <joint name="hinge15" class="hinge_rev" />
+        <joint name="slide15" class="slide_rev" />
+        <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+        <geom name="capsule14" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+        <site name="act1_14" class="actuator_site" pos="0.0125 0 0" />
+        <site name="act2_14" class="actuator_site" pos="-0.0125 0 0" />
+        <site name="skin140" class="skin" pos="0.0125 0 2.6645352591e-17" />
+        <site name="skin141" class="skin" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" />
+        <site name="skin142" class="skin" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" />
+        <site name="skin143" class="skin" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" />
+        <site name="skin144" class="skin" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" />
+        <site name="skin145" class="skin" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" />
+        <site name="skin146" class="skin" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" />
+        <site name="skin147" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+        <site name="skin148" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+        <site name="skin149" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
+        <geom name="support14_0" class="support" pos="0.0125 0 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_1" class="support" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_2" class="support" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_3" class="support" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_4" class="support" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_5" class="support" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_6" class="support" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support14_9" class="support" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <geom name="drag14" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
+        <body name="link13" pos="0 0 -0.015">
+          <joint name="hinge14" class="hinge_rev" />
+          <joint name="slide14" class="slide_rev" />
+          <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+          <geom name="capsule13" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+          <site name="act1_13" class="actuator_site" pos="0.0125 0 0" />
+          <site name="act2_13" class="actuator_site" pos="-0.0125 0 0" />
+          <site name="skin130" class="skin" pos="0.0125 0 0" />
+          <site name="skin131" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+          <site name="skin132" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+          <site name="skin133" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+          <site name="skin134" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+          <site name="skin135" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+          <site name="skin136" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+          <site name="skin137" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+          <site name="skin138" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+          <site name="skin139" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+          <geom name="support13_0" class="support" pos="0.0125 0 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support13_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="drag13" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+          <body name="link12" pos="0 0 -0.015">
+            <joint name="hinge13" class="hinge_rev" />
+            <joint name="slide13" class="slide_rev" />
+            <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+            <geom name="capsule12" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+            <site name="act1_12" class="actuator_site" pos="0.0125 0 0" />
+            <site name="act2_12" class="actuator_site" pos="-0.0125 0 0" />
+            <site name="skin120" class="skin" pos="0.0125 0 2.6645352591e-17" />
+            <site name="skin121" class="skin" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" />
+            <site name="skin122" class="skin" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" />
+            <site name="skin123" class="skin" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" />
+            <site name="skin124" class="skin" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" />
+            <site name="skin125" class="skin" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" />
+            <site name="skin126" class="skin" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" />
+            <site name="skin127" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+            <site name="skin128" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+            <site name="skin129" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
+            <geom name="support12_0" class="support" pos="0.0125 0 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_1" class="support" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_2" class="support" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_3" class="support" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_4" class="support" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_5" class="support" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_6" class="support" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support12_9" class="support" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <geom name="drag12" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
+            <body name="link11" pos="0 0 -0.015">
+              <joint name="hinge12" class="hinge_rev" />
+              <joint name="slide12" class="slide_rev" />
+              <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+              <geom name="capsule11" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+              <site name="act1_11" class="actuator_site" pos="0.0125 0 0" />
+              <site name="act2_11" class="actuator_site" pos="-0.0125 0 0" />
+              <site name="skin110" class="skin" pos="0.0125 0 0" />
+              <site name="skin111" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+              <site name="skin112" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+              <site name="skin113" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+              <site name="skin114" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+              <site name="skin115" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+              <site name="skin116" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+              <site name="skin117" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+              <site name="skin118" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+              <site name="skin119" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+              <geom name="support11_0" class="support" pos="0.0125 0 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support11_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="drag11" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+              <body name="link10" pos="0 0 -0.015">
+                <joint name="hinge11" class="hinge_rev" />
+                <joint name="slide11" class="slide_rev" />
+                <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                <geom name="capsule10" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                <site name="act1_10" class="actuator_site" pos="0.0125 0 0" />
+                <site name="act2_10" class="actuator_site" pos="-0.0125 0 0" />
                 <site name="skin100" class="skin" pos="0.0125 0 0" />
                 <site name="skin101" class="skin" pos="0.0101127124297 0.00734731565366 0" />
                 <site name="skin102" class="skin" pos="0.00386271242969 0.0118882064537 0" />
@@ -245,376 +203,711 @@
                 <site name="skin107" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                 <site name="skin108" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                 <site name="skin109" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                <geom name="support5_0" class="support" pos="0.0125 0 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="support5_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-2802.22364208 -28.0222364208" />
-                <geom name="drag5" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
-                <body name="link6" pos="0 0 0.03">
-                  <joint name="slide6" class="slide" />
-                  <joint name="hinge6" class="hinge" />
-                  <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                  <geom name="capsule6" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                  <site name="act1_6" class="actuator_site" pos="0.0125 0 0" />
-                  <site name="act2_6" class="actuator_site" pos="-0.0125 0 0" />
-                  <site name="skin110" class="skin" pos="0.0125 0 -0.015" />
-                  <site name="skin111" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-                  <site name="skin112" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-                  <site name="skin113" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-                  <site name="skin114" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-                  <site name="skin115" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-                  <site name="skin116" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-                  <site name="skin117" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-                  <site name="skin118" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-                  <site name="skin119" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-                  <site name="skin120" class="skin" pos="0.0125 0 2.6645352591e-17" />
-                  <site name="skin121" class="skin" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" />
-                  <site name="skin122" class="skin" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" />
-                  <site name="skin123" class="skin" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" />
-                  <site name="skin124" class="skin" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" />
-                  <site name="skin125" class="skin" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" />
-                  <site name="skin126" class="skin" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-                  <site name="skin127" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-                  <site name="skin128" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-                  <site name="skin129" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-                  <site name="skin130" class="skin" pos="0.0125 0 0.015" />
-                  <site name="skin131" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-                  <site name="skin132" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-                  <site name="skin133" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-                  <site name="skin134" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-                  <site name="skin135" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-                  <site name="skin136" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-                  <site name="skin137" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-                  <site name="skin138" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-                  <site name="skin139" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-                  <geom name="support6_0" class="support" pos="0.0125 0 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_1" class="support" pos="0.0101127124297 0.00734731565366 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_2" class="support" pos="0.00386271242969 0.0118882064537 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_3" class="support" pos="-0.00386271242969 0.0118882064537 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_4" class="support" pos="-0.0101127124297 0.00734731565366 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_5" class="support" pos="-0.0125 1.53080849893e-18 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_6" class="support" pos="-0.0101127124297 -0.00734731565366 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_7" class="support" pos="-0.00386271242969 -0.0118882064537 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_8" class="support" pos="0.00386271242969 -0.0118882064537 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="support6_9" class="support" pos="0.0101127124297 -0.00734731565366 8.67361737988e-18" solref="-8336.43349321 -83.3643349321" />
-                  <geom name="drag6" class="drag" pos="-1.95156391047e-18 -0.0118882064537 9.25185853854e-18" fluidcoef="95.4929658551 0 0 0 0" />
-                  <body name="link7" pos="0 0 0.03">
-                    <joint name="slide7" class="slide" />
-                    <joint name="hinge7" class="hinge" />
-                    <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                    <geom name="capsule7" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                    <site name="act1_7" class="actuator_site" pos="0.0125 0 0" />
-                    <site name="act2_7" class="actuator_site" pos="-0.0125 0 0" />
-                    <site name="skin140" class="skin" pos="0.0125 0 2.6645352591e-17" />
-                    <site name="skin141" class="skin" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" />
-                    <site name="skin142" class="skin" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" />
-                    <site name="skin143" class="skin" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" />
-                    <site name="skin144" class="skin" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" />
-                    <site name="skin145" class="skin" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" />
-                    <site name="skin146" class="skin" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-                    <site name="skin147" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-                    <site name="skin148" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-                    <site name="skin149" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-                    <geom name="support7_0" class="support" pos="0.0125 0 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_1" class="support" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_2" class="support" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_3" class="support" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_4" class="support" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_5" class="support" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_6" class="support" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="support7_9" class="support" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-2767.1049287 -27.671049287" />
-                    <geom name="drag7" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
-                    <body name="link8" pos="0 0 0.03">
-                      <joint name="slide8" class="slide" />
-                      <joint name="hinge8" class="hinge" />
-                      <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                      <geom name="capsule8" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                      <site name="act1_8" class="actuator_site" pos="0.0125 0 0" />
-                      <site name="act2_8" class="actuator_site" pos="-0.0125 0 0" />
-                      <site name="skin150" class="skin" pos="0.0125 0 -0.015" />
-                      <site name="skin151" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-                      <site name="skin152" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-                      <site name="skin153" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-                      <site name="skin154" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-                      <site name="skin155" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-                      <site name="skin156" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-                      <site name="skin157" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-                      <site name="skin158" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-                      <site name="skin159" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-                      <site name="skin160" class="skin" pos="0.0125 0 0" />
-                      <site name="skin161" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                      <site name="skin162" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                      <site name="skin163" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                      <site name="skin164" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                      <site name="skin165" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                      <site name="skin166" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                      <site name="skin167" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                      <site name="skin168" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                      <site name="skin169" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                      <site name="skin170" class="skin" pos="0.0125 0 0.015" />
-                      <site name="skin171" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-                      <site name="skin172" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-                      <site name="skin173" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-                      <site name="skin174" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-                      <site name="skin175" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-                      <site name="skin176" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-                      <site name="skin177" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-                      <site name="skin178" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-                      <site name="skin179" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-                      <geom name="support8_0" class="support" pos="0.0125 0 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="support8_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-8301.31478611 -83.0131478611" />
-                      <geom name="drag8" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="95.4929658551 0 0 0 0" />
-                      <body name="link9" pos="0 0 0.03">
-                        <joint name="slide9" class="slide" />
-                        <joint name="hinge9" class="hinge" />
-                        <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                        <geom name="capsule9" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                        <site name="act1_9" class="actuator_site" pos="0.0125 0 0" />
-                        <site name="act2_9" class="actuator_site" pos="-0.0125 0 0" />
-                        <site name="skin180" class="skin" pos="0.0125 0 0" />
-                        <site name="skin181" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                        <site name="skin182" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                        <site name="skin183" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                        <site name="skin184" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                        <site name="skin185" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                        <site name="skin186" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                        <site name="skin187" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                        <site name="skin188" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                        <site name="skin189" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                        <geom name="support9_0" class="support" pos="0.0125 0 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="support9_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-2778.81116472 -27.7881116472" />
-                        <geom name="drag9" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
-                        <body name="link10" pos="0 0 0.03">
-                          <joint name="slide10" class="slide" />
-                          <joint name="hinge10" class="hinge" />
-                          <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                          <geom name="capsule10" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                          <site name="act1_10" class="actuator_site" pos="0.0125 0 0" />
-                          <site name="act2_10" class="actuator_site" pos="-0.0125 0 0" />
-                          <site name="skin190" class="skin" pos="0.0125 0 -0.015" />
-                          <site name="skin191" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-                          <site name="skin192" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-                          <site name="skin193" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-                          <site name="skin194" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-                          <site name="skin195" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-                          <site name="skin196" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-                          <site name="skin197" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-                          <site name="skin198" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-                          <site name="skin199" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-                          <site name="skin200" class="skin" pos="0.0125 0 0" />
-                          <site name="skin201" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                          <site name="skin202" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                          <site name="skin203" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                          <site name="skin204" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                          <site name="skin205" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                          <site name="skin206" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                          <site name="skin207" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                          <site name="skin208" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                          <site name="skin209" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                          <site name="skin210" class="skin" pos="0.0125 0 0.015" />
-                          <site name="skin211" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-                          <site name="skin212" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-                          <site name="skin213" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-                          <site name="skin214" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-                          <site name="skin215" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-                          <site name="skin216" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-                          <site name="skin217" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-                          <site name="skin218" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-                          <site name="skin219" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-                          <geom name="support10_0" class="support" pos="0.0125 0 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="support10_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-8406.67097088 -84.0667097088" />
-                          <geom name="drag10" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="95.4929658551 0 0 0 0" />
-                          <body name="link11" pos="0 0 0.03">
-                            <joint name="slide11" class="slide" />
-                            <joint name="hinge11" class="hinge" />
-                            <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                            <geom name="capsule11" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                            <site name="act1_11" class="actuator_site" pos="0.0125 0 0" />
-                            <site name="act2_11" class="actuator_site" pos="-0.0125 0 0" />
-                            <site name="skin220" class="skin" pos="0.0125 0 0" />
-                            <site name="skin221" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                            <site name="skin222" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                            <site name="skin223" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                            <site name="skin224" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                            <site name="skin225" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                            <site name="skin226" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                            <site name="skin227" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                            <site name="skin228" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                            <site name="skin229" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                            <geom name="support11_0" class="support" pos="0.0125 0 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="support11_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-2837.34334514 -28.3734334514" />
-                            <geom name="drag11" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
-                            <body name="link12" pos="0 0 0.03">
-                              <joint name="slide12" class="slide" />
-                              <joint name="hinge12" class="hinge" />
-                              <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                              <geom name="capsule12" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                              <site name="act1_12" class="actuator_site" pos="0.0125 0 0" />
-                              <site name="act2_12" class="actuator_site" pos="-0.0125 0 0" />
-                              <site name="skin230" class="skin" pos="0.0125 0 -0.015" />
-                              <site name="skin231" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-                              <site name="skin232" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-                              <site name="skin233" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-                              <site name="skin234" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-                              <site name="skin235" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-                              <site name="skin236" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-                              <site name="skin237" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-                              <site name="skin238" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-                              <site name="skin239" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-                              <site name="skin240" class="skin" pos="0.0125 0 5.3290705182e-17" />
-                              <site name="skin241" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                              <site name="skin242" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                              <site name="skin243" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                              <site name="skin244" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                              <site name="skin245" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
-                              <site name="skin246" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                              <site name="skin247" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                              <site name="skin248" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                              <site name="skin249" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                              <site name="skin250" class="skin" pos="0.0125 0 0.015" />
-                              <site name="skin251" class="skin" pos="0.0101127124297 0.00734731565366 0.015" />
-                              <site name="skin252" class="skin" pos="0.00386271242969 0.0118882064537 0.015" />
-                              <site name="skin253" class="skin" pos="-0.00386271242969 0.0118882064537 0.015" />
-                              <site name="skin254" class="skin" pos="-0.0101127124297 0.00734731565366 0.015" />
-                              <site name="skin255" class="skin" pos="-0.0125 1.53080849893e-18 0.015" />
-                              <site name="skin256" class="skin" pos="-0.0101127124297 -0.00734731565366 0.015" />
-                              <site name="skin257" class="skin" pos="-0.00386271242969 -0.0118882064537 0.015" />
-                              <site name="skin258" class="skin" pos="0.00386271242969 -0.0118882064537 0.015" />
-                              <site name="skin259" class="skin" pos="0.0101127124297 -0.00734731565366 0.015" />
-                              <geom name="support12_0" class="support" pos="0.0125 0 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_1" class="support" pos="0.0101127124297 0.00734731565366 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_2" class="support" pos="0.00386271242969 0.0118882064537 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_3" class="support" pos="-0.00386271242969 0.0118882064537 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_4" class="support" pos="-0.0101127124297 0.00734731565366 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_5" class="support" pos="-0.0125 1.53080849893e-18 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_6" class="support" pos="-0.0101127124297 -0.00734731565366 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_7" class="support" pos="-0.00386271242969 -0.0118882064537 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_8" class="support" pos="0.00386271242969 -0.0118882064537 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="support12_9" class="support" pos="0.0101127124297 -0.00734731565366 3.58509518369e-17" solref="-8652.64180531 -86.5264180531" />
-                              <geom name="drag12" class="drag" pos="-1.95156391047e-18 -0.0118882064537 3.52727106782e-17" fluidcoef="95.4929658551 0 0 0 0" />
-                              <body name="link13" pos="0 0 0.03">
-                                <joint name="slide13" class="slide" />
-                                <joint name="hinge13" class="hinge" />
-                                <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                                <geom name="capsule13" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                                <site name="act1_13" class="actuator_site" pos="0.0125 0 0" />
-                                <site name="act2_13" class="actuator_site" pos="-0.0125 0 0" />
-                                <site name="skin260" class="skin" pos="0.0125 0 0" />
-                                <site name="skin261" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                                <site name="skin262" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                                <site name="skin263" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                                <site name="skin264" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                                <site name="skin265" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                                <site name="skin266" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                                <site name="skin267" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                                <site name="skin268" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                                <site name="skin269" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                <geom name="support13_0" class="support" pos="0.0125 0 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="support13_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-2944.86813706 -29.4486813706" />
-                                <geom name="drag13" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
-                                <body name="link14" pos="0 0 0.03">
-                                  <joint name="slide14" class="slide" />
-                                  <joint name="hinge14" class="hinge" />
-                                  <inertial pos="0 0 0" mass="0.02" diaginertia="2.28125e-06 2.28125e-06 1.5625e-06" />
-                                  <geom name="capsule14" class="link" fromto="0 0 -0.015 0 0 0.015" />
-                                  <site name="act1_14" class="actuator_site" pos="0.0125 0 0" />
-                                  <site name="act2_14" class="actuator_site" pos="-0.0125 0 0" />
-                                  <site name="skin270" class="skin" pos="0.0125 0 -0.015" />
-                                  <site name="skin271" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-                                  <site name="skin272" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-                                  <site name="skin273" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-                                  <site name="skin274" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-                                  <site name="skin275" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-                                  <site name="skin276" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-                                  <site name="skin277" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-                                  <site name="skin278" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-                                  <site name="skin279" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
-                                  <site name="skin280" class="skin" pos="0.0125 0 5.3290705182e-17" />
-                                  <site name="skin281" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                                  <site name="skin282" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin283" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin284" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                                  <site name="skin285" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
-                                  <site name="skin286" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                  <site name="skin287" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin288" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin289" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                  <geom name="support14_0" class="support" pos="0.0125 0 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_1" class="support" pos="0.0101127124297 0.00734731565366 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_2" class="support" pos="0.00386271242969 0.0118882064537 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_3" class="support" pos="-0.00386271242969 0.0118882064537 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_4" class="support" pos="-0.0101127124297 0.00734731565366 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_5" class="support" pos="-0.0125 1.53080849893e-18 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_6" class="support" pos="-0.0101127124297 -0.00734731565366 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_7" class="support" pos="-0.00386271242969 -0.0118882064537 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_8" class="support" pos="0.00386271242969 -0.0118882064537 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="support14_9" class="support" pos="0.0101127124297 -0.00734731565366 -0.0075" solref="-6227.69011102 -62.2769011102" />
-                                  <geom name="drag14" class="drag" pos="-1.95156391047e-18 -0.0118882064537 -0.0075" fluidcoef="63.6619772368 0 0 0 0" />
-                                  <body name="link15" pos="0 0 0.03">
-                                    <joint name="slide15" class="slide" />
-                                    <joint name="hinge15" class="hinge" />
-                                    <inertial pos="0 0 -0.0075" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
-                                    <geom name="capsule15" class="link" fromto="0 0 -0.015 0 0 0" />
-                                    <site name="act1_15" class="actuator_site" pos="0.0125 0 0" />
-                                    <site name="act2_15" class="actuator_site" pos="-0.0125 0 0" />
-                                    <site name="skin290" class="skin" pos="0.0125 0 -0.015" />
-                                    <site name="skin291" class="skin" pos="0.0101127124297 0.00734731565366 -0.015" />
-                                    <site name="skin292" class="skin" pos="0.00386271242969 0.0118882064537 -0.015" />
-                                    <site name="skin293" class="skin" pos="-0.00386271242969 0.0118882064537 -0.015" />
-                                    <site name="skin294" class="skin" pos="-0.0101127124297 0.00734731565366 -0.015" />
-                                    <site name="skin295" class="skin" pos="-0.0125 1.53080849893e-18 -0.015" />
-                                    <site name="skin296" class="skin" pos="-0.0101127124297 -0.00734731565366 -0.015" />
-                                    <site name="skin297" class="skin" pos="-0.00386271242969 -0.0118882064537 -0.015" />
-                                    <site name="skin298" class="skin" pos="0.00386271242969 -0.0118882064537 -0.015" />
-                                    <site name="skin299" class="skin" pos="0.0101127124297 -0.00734731565366 -0.015" />
+                <geom name="support10_0" class="support" pos="0.0125 0 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support10_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="drag10" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                <body name="link9" pos="0 0 -0.015">
+                  <joint name="hinge10" class="hinge_rev" />
+                  <joint name="slide10" class="slide_rev" />
+                  <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                  <geom name="capsule9" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                  <site name="act1_9" class="actuator_site" pos="0.0125 0 0" />
+                  <site name="act2_9" class="actuator_site" pos="-0.0125 0 0" />
+                  <site name="skin90" class="skin" pos="0.0125 0 0" />
+                  <site name="skin91" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                  <site name="skin92" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                  <site name="skin93" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                  <site name="skin94" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                  <site name="skin95" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                  <site name="skin96" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                  <site name="skin97" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                  <site name="skin98" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                  <site name="skin99" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                  <geom name="support9_0" class="support" pos="0.0125 0 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support9_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="drag9" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                  <body name="link8" pos="0 0 -0.015">
+                    <joint name="hinge9" class="hinge_rev" />
+                    <joint name="slide9" class="slide_rev" />
+                    <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                    <geom name="capsule8" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                    <site name="act1_8" class="actuator_site" pos="0.0125 0 0" />
+                    <site name="act2_8" class="actuator_site" pos="-0.0125 0 0" />
+                    <site name="skin80" class="skin" pos="0.0125 0 0" />
+                    <site name="skin81" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                    <site name="skin82" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                    <site name="skin83" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                    <site name="skin84" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                    <site name="skin85" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                    <site name="skin86" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                    <site name="skin87" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                    <site name="skin88" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                    <site name="skin89" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                    <geom name="support8_0" class="support" pos="0.0125 0 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support8_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="drag8" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                    <body name="link7" pos="0 0 -0.015">
+                      <joint name="hinge8" class="hinge_rev" />
+                      <joint name="slide8" class="slide_rev" />
+                      <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                      <geom name="capsule7" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                      <site name="act1_7" class="actuator_site" pos="0.0125 0 0" />
+                      <site name="act2_7" class="actuator_site" pos="-0.0125 0 0" />
+                      <site name="skin70" class="skin" pos="0.0125 0 1.33226762955e-17" />
+                      <site name="skin71" class="skin" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" />
+                      <site name="skin72" class="skin" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" />
+                      <site name="skin73" class="skin" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" />
+                      <site name="skin74" class="skin" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" />
+                      <site name="skin75" class="skin" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" />
+                      <site name="skin76" class="skin" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" />
+                      <site name="skin77" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                      <site name="skin78" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                      <site name="skin79" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
+                      <geom name="support7_0" class="support" pos="0.0125 0 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_1" class="support" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_2" class="support" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_3" class="support" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_4" class="support" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_5" class="support" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_6" class="support" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support7_9" class="support" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="drag7" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
+                      <body name="link6" pos="0 0 -0.015">
+                        <joint name="hinge7" class="hinge_rev" />
+                        <joint name="slide7" class="slide_rev" />
+                        <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                        <geom name="capsule6" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                        <site name="act1_6" class="actuator_site" pos="0.0125 0 0" />
+                        <site name="act2_6" class="actuator_site" pos="-0.0125 0 0" />
+                        <site name="skin60" class="skin" pos="0.0125 0 1.33226762955e-17" />
+                        <site name="skin61" class="skin" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" />
+                        <site name="skin62" class="skin" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" />
+                        <site name="skin63" class="skin" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" />
+                        <site name="skin64" class="skin" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" />
+                        <site name="skin65" class="skin" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" />
+                        <site name="skin66" class="skin" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" />
+                        <site name="skin67" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                        <site name="skin68" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                        <site name="skin69" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
+                        <geom name="support6_0" class="support" pos="0.0125 0 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_1" class="support" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_2" class="support" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_3" class="support" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_4" class="support" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_5" class="support" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_6" class="support" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support6_9" class="support" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="drag6" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
+                        <body name="link5" pos="0 0 -0.015">
+                          <joint name="hinge6" class="hinge_rev" />
+                          <joint name="slide6" class="slide_rev" />
+                          <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                          <geom name="capsule5" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                          <site name="act1_5" class="actuator_site" pos="0.0125 0 0" />
+                          <site name="act2_5" class="actuator_site" pos="-0.0125 0 0" />
+                          <site name="skin50" class="skin" pos="0.0125 0 0" />
+                          <site name="skin51" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                          <site name="skin52" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                          <site name="skin53" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                          <site name="skin54" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                          <site name="skin55" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                          <site name="skin56" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                          <site name="skin57" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                          <site name="skin58" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                          <site name="skin59" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                          <geom name="support5_0" class="support" pos="0.0125 0 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support5_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="drag5" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                          <body name="link4" pos="0 0 -0.015">
+                            <joint name="hinge5" class="hinge_rev" />
+                            <joint name="slide5" class="slide_rev" />
+                            <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                            <geom name="capsule4" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                            <site name="act1_4" class="actuator_site" pos="0.0125 0 0" />
+                            <site name="act2_4" class="actuator_site" pos="-0.0125 0 0" />
+                            <site name="skin40" class="skin" pos="0.0125 0 0" />
+                            <site name="skin41" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                            <site name="skin42" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                            <site name="skin43" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                            <site name="skin44" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                            <site name="skin45" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                            <site name="skin46" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                            <site name="skin47" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                            <site name="skin48" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                            <site name="skin49" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                            <geom name="support4_0" class="support" pos="0.0125 0 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="support4_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
+                            <geom name="drag4" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                            <body name="link3" pos="0 0 -0.015">
+                              <joint name="hinge4" class="hinge_rev" />
+                              <joint name="slide4" class="slide_rev" />
+                              <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                              <geom name="capsule3" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                              <site name="act1_3" class="actuator_site" pos="0.0125 0 0" />
+                              <site name="act2_3" class="actuator_site" pos="-0.0125 0 0" />
+                              <site name="skin30" class="skin" pos="0.0125 0 6.66133814775e-18" />
+                              <site name="skin31" class="skin" pos="0.0101127124297 0.00734731565366 6.66133814775e-18" />
+                              <site name="skin32" class="skin" pos="0.00386271242969 0.0118882064537 6.66133814775e-18" />
+                              <site name="skin33" class="skin" pos="-0.00386271242969 0.0118882064537 6.66133814775e-18" />
+                              <site name="skin34" class="skin" pos="-0.0101127124297 0.00734731565366 6.66133814775e-18" />
+                              <site name="skin35" class="skin" pos="-0.0125 1.53080849893e-18 6.66133814775e-18" />
+                              <site name="skin36" class="skin" pos="-0.0101127124297 -0.00734731565366 6.66133814775e-18" />
+                              <site name="skin37" class="skin" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" />
+                              <site name="skin38" class="skin" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" />
+                              <site name="skin39" class="skin" pos="0.0101127124297 -0.00734731565366 6.66133814775e-18" />
+                              <geom name="support3_0" class="support" pos="0.0125 0 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_1" class="support" pos="0.0101127124297 0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_2" class="support" pos="0.00386271242969 0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_3" class="support" pos="-0.00386271242969 0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_4" class="support" pos="-0.0101127124297 0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_5" class="support" pos="-0.0125 1.53080849893e-18 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_6" class="support" pos="-0.0101127124297 -0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_7" class="support" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_8" class="support" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="support3_9" class="support" pos="0.0101127124297 -0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <geom name="drag3" class="drag" pos="-1.95156391047e-18 -0.0118882064537 6.66133814775e-18" fluidcoef="31.8309886184 0 0 0 0" />
+                              <body name="link2" pos="0 0 -0.015">
+                                <joint name="hinge3" class="hinge_rev" />
+                                <joint name="slide3" class="slide_rev" />
+                                <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                                <geom name="capsule2" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                                <site name="act1_2" class="actuator_site" pos="0.0125 0 0" />
+                                <site name="act2_2" class="actuator_site" pos="-0.0125 0 0" />
+                                <site name="skin20" class="skin" pos="0.0125 0 0" />
+                                <site name="skin21" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                                <site name="skin22" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                                <site name="skin23" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                                <site name="skin24" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                                <site name="skin25" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                                <site name="skin26" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                                <site name="skin27" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                                <site name="skin28" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                                <site name="skin29" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                                <geom name="support2_0" class="support" pos="0.0125 0 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="support2_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
+                                <geom name="drag2" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                                <body name="link1" pos="0 0 -0.015">
+                                  <joint name="hinge2" class="hinge_rev" />
+                                  <joint name="slide2" class="slide_rev" />
+                                  <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                                  <geom name="capsule1" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                                  <site name="act1_1" class="actuator_site" pos="0.0125 0 0" />
+                                  <site name="act2_1" class="actuator_site" pos="-0.0125 0 0" />
+                                  <site name="skin10" class="skin" pos="0.0125 0 0" />
+                                  <site name="skin11" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                                  <site name="skin12" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                                  <site name="skin13" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                                  <site name="skin14" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                                  <site name="skin15" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                                  <site name="skin16" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                                  <site name="skin17" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                                  <site name="skin18" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                                  <site name="skin19" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                                  <geom name="support1_0" class="support" pos="0.0125 0 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="support1_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
+                                  <geom name="drag1" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                                  <body name="link0" pos="0 0 -0.015">
+                                    <joint name="hinge1" class="hinge_rev" />
+                                    <joint name="slide1" class="slide_rev" />
+                                    <inertial pos="0 0 0.00375" mass="0.005" diaginertia="2.1875e-07 2.1875e-07 3.90625e-07" />
+                                    <geom name="capsule0" class="link" fromto="0 0 0 0 0 0.0075" />
+                                    <site name="act1_0" class="actuator_site" pos="0.0125 0 0" />
+                                    <site name="act2_0" class="actuator_site" pos="-0.0125 0 0" />
+                                    <site name="skin0" class="skin" pos="0.0125 0 0" />
+                                    <site name="skin1" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                                    <site name="skin2" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                                    <site name="skin3" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                                    <site name="skin4" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                                    <site name="skin5" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                                    <site name="skin6" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                                    <site name="skin7" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                                    <site name="skin8" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                                    <site name="skin9" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                                    <geom name="support0_0" class="support" pos="0.0125 0 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="support0_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
+                                    <geom name="drag0" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                                  </body>
+                                </body>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="link16" pos="0 0 0.015">
+        <joint name="slide16" class="slide" />
+        <joint name="hinge16" class="hinge" />
+        <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+        <geom name="capsule16" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+        <site name="act1_16" class="actuator_site" pos="0.0125 0 0" />
+        <site name="act2_16" class="actuator_site" pos="-0.0125 0 0" />
+        <site name="skin160" class="skin" pos="0.0125 0 0" />
+        <site name="skin161" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+        <site name="skin162" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+        <site name="skin163" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+        <site name="skin164" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+        <site name="skin165" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+        <site name="skin166" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+        <site name="skin167" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+        <site name="skin168" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+        <site name="skin169" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+        <geom name="support16_0" class="support" pos="0.0125 0 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="support16_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
+        <geom name="drag16" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+        <body name="link17" pos="0 0 0.015">
+          <joint name="slide17" class="slide" />
+          <joint name="hinge17" class="hinge" />
+          <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+          <geom name="capsule17" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+          <site name="act1_17" class="actuator_site" pos="0.0125 0 0" />
+          <site name="act2_17" class="actuator_site" pos="-0.0125 0 0" />
+          <site name="skin170" class="skin" pos="0.0125 0 0" />
+          <site name="skin171" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+          <site name="skin172" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+          <site name="skin173" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+          <site name="skin174" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+          <site name="skin175" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+          <site name="skin176" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+          <site name="skin177" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+          <site name="skin178" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+          <site name="skin179" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+          <geom name="support17_0" class="support" pos="0.0125 0 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="support17_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <geom name="drag17" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+          <body name="link18" pos="0 0 0.015">
+            <joint name="slide18" class="slide" />
+            <joint name="hinge18" class="hinge" />
+            <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+            <geom name="capsule18" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+            <site name="act1_18" class="actuator_site" pos="0.0125 0 0" />
+            <site name="act2_18" class="actuator_site" pos="-0.0125 0 0" />
+            <site name="skin180" class="skin" pos="0.0125 0 0" />
+            <site name="skin181" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+            <site name="skin182" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+            <site name="skin183" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+            <site name="skin184" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+            <site name="skin185" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+            <site name="skin186" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+            <site name="skin187" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+            <site name="skin188" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+            <site name="skin189" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+            <geom name="support18_0" class="support" pos="0.0125 0 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="support18_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
+            <geom name="drag18" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+            <body name="link19" pos="0 0 0.015">
+              <joint name="slide19" class="slide" />
+              <joint name="hinge19" class="hinge" />
+              <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+              <geom name="capsule19" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+              <site name="act1_19" class="actuator_site" pos="0.0125 0 0" />
+              <site name="act2_19" class="actuator_site" pos="-0.0125 0 0" />
+              <site name="skin190" class="skin" pos="0.0125 0 0" />
+              <site name="skin191" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+              <site name="skin192" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+              <site name="skin193" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+              <site name="skin194" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+              <site name="skin195" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+              <site name="skin196" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+              <site name="skin197" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+              <site name="skin198" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+              <site name="skin199" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+              <geom name="support19_0" class="support" pos="0.0125 0 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="support19_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <geom name="drag19" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+              <body name="link20" pos="0 0 0.015">
+                <joint name="slide20" class="slide" />
+                <joint name="hinge20" class="hinge" />
+                <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                <geom name="capsule20" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                <site name="act1_20" class="actuator_site" pos="0.0125 0 0" />
+                <site name="act2_20" class="actuator_site" pos="-0.0125 0 0" />
+                <site name="skin200" class="skin" pos="0.0125 0 0" />
+                <site name="skin201" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                <site name="skin202" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                <site name="skin203" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                <site name="skin204" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                <site name="skin205" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                <site name="skin206" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                <site name="skin207" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                <site name="skin208" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                <site name="skin209" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                <geom name="support20_0" class="support" pos="0.0125 0 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="support20_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <geom name="drag20" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                <body name="link21" pos="0 0 0.015">
+                  <joint name="slide21" class="slide" />
+                  <joint name="hinge21" class="hinge" />
+                  <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                  <geom name="capsule21" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                  <site name="act1_21" class="actuator_site" pos="0.0125 0 0" />
+                  <site name="act2_21" class="actuator_site" pos="-0.0125 0 0" />
+                  <site name="skin210" class="skin" pos="0.0125 0 0" />
+                  <site name="skin211" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                  <site name="skin212" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                  <site name="skin213" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                  <site name="skin214" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                  <site name="skin215" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                  <site name="skin216" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                  <site name="skin217" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                  <site name="skin218" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                  <site name="skin219" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                  <geom name="support21_0" class="support" pos="0.0125 0 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="support21_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <geom name="drag21" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                  <body name="link22" pos="0 0 0.015">
+                    <joint name="slide22" class="slide" />
+                    <joint name="hinge22" class="hinge" />
+                    <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                    <geom name="capsule22" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                    <site name="act1_22" class="actuator_site" pos="0.0125 0 0" />
+                    <site name="act2_22" class="actuator_site" pos="-0.0125 0 0" />
+                    <site name="skin220" class="skin" pos="0.0125 0 0" />
+                    <site name="skin221" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                    <site name="skin222" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                    <site name="skin223" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                    <site name="skin224" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                    <site name="skin225" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                    <site name="skin226" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                    <site name="skin227" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                    <site name="skin228" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                    <site name="skin229" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                    <geom name="support22_0" class="support" pos="0.0125 0 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="support22_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <geom name="drag22" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                    <body name="link23" pos="0 0 0.015">
+                      <joint name="slide23" class="slide" />
+                      <joint name="hinge23" class="hinge" />
+                      <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                      <geom name="capsule23" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                      <site name="act1_23" class="actuator_site" pos="0.0125 0 0" />
+                      <site name="act2_23" class="actuator_site" pos="-0.0125 0 0" />
+                      <site name="skin230" class="skin" pos="0.0125 0 5.3290705182e-17" />
+                      <site name="skin231" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                      <site name="skin232" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                      <site name="skin233" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                      <site name="skin234" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                      <site name="skin235" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
+                      <site name="skin236" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                      <site name="skin237" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                      <site name="skin238" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                      <site name="skin239" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                      <geom name="support23_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="support23_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <geom name="drag23" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
+                      <body name="link24" pos="0 0 0.015">
+                        <joint name="slide24" class="slide" />
+                        <joint name="hinge24" class="hinge" />
+                        <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                        <geom name="capsule24" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                        <site name="act1_24" class="actuator_site" pos="0.0125 0 0" />
+                        <site name="act2_24" class="actuator_site" pos="-0.0125 0 0" />
+                        <site name="skin240" class="skin" pos="0.0125 0 5.3290705182e-17" />
+                        <site name="skin241" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                        <site name="skin242" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                        <site name="skin243" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                        <site name="skin244" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                        <site name="skin245" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
+                        <site name="skin246" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                        <site name="skin247" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                        <site name="skin248" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                        <site name="skin249" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                        <geom name="support24_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="support24_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <geom name="drag24" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
+                        <body name="link25" pos="0 0 0.015">
+                          <joint name="slide25" class="slide" />
+                          <joint name="hinge25" class="hinge" />
+                          <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                          <geom name="capsule25" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                          <site name="act1_25" class="actuator_site" pos="0.0125 0 0" />
+                          <site name="act2_25" class="actuator_site" pos="-0.0125 0 0" />
+                          <site name="skin250" class="skin" pos="0.0125 0 0" />
+                          <site name="skin251" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                          <site name="skin252" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                          <site name="skin253" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                          <site name="skin254" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                          <site name="skin255" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                          <site name="skin256" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                          <site name="skin257" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                          <site name="skin258" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                          <site name="skin259" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                          <geom name="support25_0" class="support" pos="0.0125 0 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="support25_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <geom name="drag25" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                          <body name="link26" pos="0 0 0.015">
+                            <joint name="slide26" class="slide" />
+                            <joint name="hinge26" class="hinge" />
+                            <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                            <geom name="capsule26" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                            <site name="act1_26" class="actuator_site" pos="0.0125 0 0" />
+                            <site name="act2_26" class="actuator_site" pos="-0.0125 0 0" />
+                            <site name="skin260" class="skin" pos="0.0125 0 0" />
+                            <site name="skin261" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                            <site name="skin262" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                            <site name="skin263" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                            <site name="skin264" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                            <site name="skin265" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                            <site name="skin266" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                            <site name="skin267" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                            <site name="skin268" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                            <site name="skin269" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                            <geom name="support26_0" class="support" pos="0.0125 0 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="support26_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
+                            <geom name="drag26" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                            <body name="link27" pos="0 0 0.015">
+                              <joint name="slide27" class="slide" />
+                              <joint name="hinge27" class="hinge" />
+                              <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                              <geom name="capsule27" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                              <site name="act1_27" class="actuator_site" pos="0.0125 0 0" />
+                              <site name="act2_27" class="actuator_site" pos="-0.0125 0 0" />
+                              <site name="skin270" class="skin" pos="0.0125 0 0" />
+                              <site name="skin271" class="skin" pos="0.0101127124297 0.00734731565366 0" />
+                              <site name="skin272" class="skin" pos="0.00386271242969 0.0118882064537 0" />
+                              <site name="skin273" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
+                              <site name="skin274" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
+                              <site name="skin275" class="skin" pos="-0.0125 1.53080849893e-18 0" />
+                              <site name="skin276" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
+                              <site name="skin277" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
+                              <site name="skin278" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
+                              <site name="skin279" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
+                              <geom name="support27_0" class="support" pos="0.0125 0 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="support27_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
+                              <geom name="drag27" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
+                              <body name="link28" pos="0 0 0.015">
+                                <joint name="slide28" class="slide" />
+                                <joint name="hinge28" class="hinge" />
+                                <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                                <geom name="capsule28" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                                <site name="act1_28" class="actuator_site" pos="0.0125 0 0" />
+                                <site name="act2_28" class="actuator_site" pos="-0.0125 0 0" />
+                                <site name="skin280" class="skin" pos="0.0125 0 5.3290705182e-17" />
+                                <site name="skin281" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                                <site name="skin282" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                                <site name="skin283" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                                <site name="skin284" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                                <site name="skin285" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
+                                <site name="skin286" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                                <site name="skin287" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                <site name="skin288" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                <site name="skin289" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                                <geom name="support28_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="support28_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <geom name="drag28" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
+                                <body name="link29" pos="0 0 0.015">
+                                  <joint name="slide29" class="slide" />
+                                  <joint name="hinge29" class="hinge" />
+                                  <inertial pos="0 0 0" mass="0.01" diaginertia="5.78125e-07 5.78125e-07 7.8125e-07" />
+                                  <geom name="capsule29" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
+                                  <site name="act1_29" class="actuator_site" pos="0.0125 0 0" />
+                                  <site name="act2_29" class="actuator_site" pos="-0.0125 0 0" />
+                                  <site name="skin290" class="skin" pos="0.0125 0 5.3290705182e-17" />
+                                  <site name="skin291" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                                  <site name="skin292" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                                  <site name="skin293" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
+                                  <site name="skin294" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
+                                  <site name="skin295" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
+                                  <site name="skin296" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                                  <site name="skin297" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                  <site name="skin298" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                  <site name="skin299" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
+                                  <geom name="support29_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="support29_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <geom name="drag29" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
+                                  <body name="link30" pos="0 0 0.015">
+                                    <joint name="slide30" class="slide" />
+                                    <joint name="hinge30" class="hinge" />
+                                    <inertial pos="0 0 -0.00375" mass="0.005" diaginertia="2.1875e-07 2.1875e-07 3.90625e-07" />
+                                    <geom name="capsule30" class="link" fromto="0 0 -0.0075 0 0 0" />
+                                    <site name="act1_30" class="actuator_site" pos="0.0125 0 0" />
+                                    <site name="act2_30" class="actuator_site" pos="-0.0125 0 0" />
                                     <site name="skin300" class="skin" pos="0.0125 0 0" />
                                     <site name="skin301" class="skin" pos="0.0101127124297 0.00734731565366 0" />
                                     <site name="skin302" class="skin" pos="0.00386271242969 0.0118882064537 0" />
@@ -625,17 +918,17 @@
                                     <site name="skin307" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                                     <site name="skin308" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                                     <site name="skin309" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                    <geom name="support15_0" class="support" pos="0.0125 0 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_1" class="support" pos="0.0101127124297 0.00734731565366 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_2" class="support" pos="0.00386271242969 0.0118882064537 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_3" class="support" pos="-0.00386271242969 0.0118882064537 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_4" class="support" pos="-0.0101127124297 0.00734731565366 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_5" class="support" pos="-0.0125 1.53080849893e-18 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_6" class="support" pos="-0.0101127124297 -0.00734731565366 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_7" class="support" pos="-0.00386271242969 -0.0118882064537 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_8" class="support" pos="0.00386271242969 -0.0118882064537 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="support15_9" class="support" pos="0.0101127124297 -0.00734731565366 -0.0075" solref="-12401.4862369 -124.014862369" />
-                                    <geom name="drag15" class="drag" pos="-1.95156391047e-18 -0.0118882064537 -0.0075" fluidcoef="63.6619772368 0 0 0 0" />
+                                    <geom name="support30_0" class="support" pos="0.0125 0 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="support30_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
+                                    <geom name="drag30" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                   </body>
                                 </body>
                               </body>
@@ -654,54 +947,138 @@
     </body>
   </worldbody>
   <tendon>
-    <spatial name="actuator11" class="actuator">
-      <site site="act1_0" />
-      <site site="act1_1" />
-      <site site="act1_2" />
-      <site site="act1_3" />
-      <site site="act1_4" />
-      <site site="act1_5" />
-    </spatial>
-    <spatial name="actuator12" class="actuator">
-      <site site="act2_0" />
-      <site site="act2_1" />
-      <site site="act2_2" />
-      <site site="act2_3" />
-      <site site="act2_4" />
-      <site site="act2_5" />
-    </spatial>
-    <spatial name="actuator21" class="actuator">
-      <site site="act1_5" />
-      <site site="act1_6" />
-      <site site="act1_7" />
-      <site site="act1_8" />
-      <site site="act1_9" />
-      <site site="act1_10" />
-    </spatial>
-    <spatial name="actuator22" class="actuator">
-      <site site="act2_5" />
-      <site site="act2_6" />
-      <site site="act2_7" />
-      <site site="act2_8" />
-      <site site="act2_9" />
-      <site site="act2_10" />
-    </spatial>
-    <spatial name="actuator31" class="actuator">
-      <site site="act1_10" />
-      <site site="act1_11" />
-      <site site="act1_12" />
-      <site site="act1_13" />
-      <site site="act1_14" />
-      <site site="act1_15" />
-    </spatial>
-    <spatial name="actuator32" class="actuator">
-      <site site="act2_10" />
-      <site site="act2_11" />
-      <site site="act2_12" />
-      <site site="act2_13" />
-      <site site="act2_14" />
-      <site site="act2_15" />
-    </spatial>
+    <fixed name="actuator11" class="actuator">
+      <joint joint="slide1" coef="1" />
+      <joint joint="hinge1" coef="0.0125" />
+      <joint joint="slide2" coef="1" />
+      <joint joint="hinge2" coef="0.0125" />
+      <joint joint="slide3" coef="1" />
+      <joint joint="hinge3" coef="0.0125" />
+      <joint joint="slide4" coef="1" />
+      <joint joint="hinge4" coef="0.0125" />
+      <joint joint="slide5" coef="1" />
+      <joint joint="hinge5" coef="0.0125" />
+      <joint joint="slide6" coef="1" />
+      <joint joint="hinge6" coef="0.0125" />
+      <joint joint="slide7" coef="1" />
+      <joint joint="hinge7" coef="0.0125" />
+      <joint joint="slide8" coef="1" />
+      <joint joint="hinge8" coef="0.0125" />
+      <joint joint="slide9" coef="1" />
+      <joint joint="hinge9" coef="0.0125" />
+      <joint joint="slide10" coef="1" />
+      <joint joint="hinge10" coef="0.0125" />
+    </fixed>
+    <fixed name="actuator12" class="actuator">
+      <joint joint="slide1" coef="1" />
+      <joint joint="hinge1" coef="-0.0125" />
+      <joint joint="slide2" coef="1" />
+      <joint joint="hinge2" coef="-0.0125" />
+      <joint joint="slide3" coef="1" />
+      <joint joint="hinge3" coef="-0.0125" />
+      <joint joint="slide4" coef="1" />
+      <joint joint="hinge4" coef="-0.0125" />
+      <joint joint="slide5" coef="1" />
+      <joint joint="hinge5" coef="-0.0125" />
+      <joint joint="slide6" coef="1" />
+      <joint joint="hinge6" coef="-0.0125" />
+      <joint joint="slide7" coef="1" />
+      <joint joint="hinge7" coef="-0.0125" />
+      <joint joint="slide8" coef="1" />
+      <joint joint="hinge8" coef="-0.0125" />
+      <joint joint="slide9" coef="1" />
+      <joint joint="hinge9" coef="-0.0125" />
+      <joint joint="slide10" coef="1" />
+      <joint joint="hinge10" coef="-0.0125" />
+    </fixed>
+    <fixed name="actuator21" class="actuator">
+      <joint joint="slide11" coef="1" />
+      <joint joint="hinge11" coef="0.0125" />
+      <joint joint="slide12" coef="1" />
+      <joint joint="hinge12" coef="0.0125" />
+      <joint joint="slide13" coef="1" />
+      <joint joint="hinge13" coef="0.0125" />
+      <joint joint="slide14" coef="1" />
+      <joint joint="hinge14" coef="0.0125" />
+      <joint joint="slide15" coef="1" />
+      <joint joint="hinge15" coef="0.0125" />
+      <joint joint="slide16" coef="1" />
+      <joint joint="hinge16" coef="0.0125" />
+      <joint joint="slide17" coef="1" />
+      <joint joint="hinge17" coef="0.0125" />
+      <joint joint="slide18" coef="1" />
+      <joint joint="hinge18" coef="0.0125" />
+      <joint joint="slide19" coef="1" />
+      <joint joint="hinge19" coef="0.0125" />
+      <joint joint="slide20" coef="1" />
+      <joint joint="hinge20" coef="0.0125" />
+    </fixed>
+    <fixed name="actuator22" class="actuator">
+      <joint joint="slide11" coef="1" />
+      <joint joint="hinge11" coef="-0.0125" />
+      <joint joint="slide12" coef="1" />
+      <joint joint="hinge12" coef="-0.0125" />
+      <joint joint="slide13" coef="1" />
+      <joint joint="hinge13" coef="-0.0125" />
+      <joint joint="slide14" coef="1" />
+      <joint joint="hinge14" coef="-0.0125" />
+      <joint joint="slide15" coef="1" />
+      <joint joint="hinge15" coef="-0.0125" />
+      <joint joint="slide16" coef="1" />
+      <joint joint="hinge16" coef="-0.0125" />
+      <joint joint="slide17" coef="1" />
+      <joint joint="hinge17" coef="-0.0125" />
+      <joint joint="slide18" coef="1" />
+      <joint joint="hinge18" coef="-0.0125" />
+      <joint joint="slide19" coef="1" />
+      <joint joint="hinge19" coef="-0.0125" />
+      <joint joint="slide20" coef="1" />
+      <joint joint="hinge20" coef="-0.0125" />
+    </fixed>
+    <fixed name="actuator31" class="actuator">
+      <joint joint="slide21" coef="1" />
+      <joint joint="hinge21" coef="0.0125" />
+      <joint joint="slide22" coef="1" />
+      <joint joint="hinge22" coef="0.0125" />
+      <joint joint="slide23" coef="1" />
+      <joint joint="hinge23" coef="0.0125" />
+      <joint joint="slide24" coef="1" />
+      <joint joint="hinge24" coef="0.0125" />
+      <joint joint="slide25" coef="1" />
+      <joint joint="hinge25" coef="0.0125" />
+      <joint joint="slide26" coef="1" />
+      <joint joint="hinge26" coef="0.0125" />
+      <joint joint="slide27" coef="1" />
+      <joint joint="hinge27" coef="0.0125" />
+      <joint joint="slide28" coef="1" />
+      <joint joint="hinge28" coef="0.0125" />
+      <joint joint="slide29" coef="1" />
+      <joint joint="hinge29" coef="0.0125" />
+      <joint joint="slide30" coef="1" />
+      <joint joint="hinge30" coef="0.0125" />
+    </fixed>
+    <fixed name="actuator32" class="actuator">
+      <joint joint="slide21" coef="1" />
+      <joint joint="hinge21" coef="-0.0125" />
+      <joint joint="slide22" coef="1" />
+      <joint joint="hinge22" coef="-0.0125" />
+      <joint joint="slide23" coef="1" />
+      <joint joint="hinge23" coef="-0.0125" />
+      <joint joint="slide24" coef="1" />
+      <joint joint="hinge24" coef="-0.0125" />
+      <joint joint="slide25" coef="1" />
+      <joint joint="hinge25" coef="-0.0125" />
+      <joint joint="slide26" coef="1" />
+      <joint joint="hinge26" coef="-0.0125" />
+      <joint joint="slide27" coef="1" />
+      <joint joint="hinge27" coef="-0.0125" />
+      <joint joint="slide28" coef="1" />
+      <joint joint="hinge28" coef="-0.0125" />
+      <joint joint="slide29" coef="1" />
+      <joint joint="hinge29" coef="-0.0125" />
+      <joint joint="slide30" coef="1" />
+      <joint joint="hinge30" coef="-0.0125" />
+    </fixed>
     <fixed name="even_slide2" class="even_slide">
       <joint joint="slide2" coef="1" />
       <joint joint="slide1" coef="-1" />
@@ -733,6 +1110,14 @@
     <fixed name="even_hinge5" class="even_hinge">
       <joint joint="hinge5" coef="1" />
       <joint joint="hinge4" coef="-1" />
+    </fixed>
+    <fixed name="even_slide6" class="even_slide">
+      <joint joint="slide6" coef="1" />
+      <joint joint="slide5" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge6" class="even_hinge">
+      <joint joint="hinge6" coef="1" />
+      <joint joint="hinge5" coef="-1" />
     </fixed>
     <fixed name="even_slide7" class="even_slide">
       <joint joint="slide7" coef="1" />
@@ -797,6 +1182,118 @@
     <fixed name="even_hinge15" class="even_hinge">
       <joint joint="hinge15" coef="1" />
       <joint joint="hinge14" coef="-1" />
+    </fixed>
+    <fixed name="even_slide16" class="even_slide">
+      <joint joint="slide16" coef="1" />
+      <joint joint="slide15" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge16" class="even_hinge">
+      <joint joint="hinge16" coef="1" />
+      <joint joint="hinge15" coef="-1" />
+    </fixed>
+    <fixed name="even_slide17" class="even_slide">
+      <joint joint="slide17" coef="1" />
+      <joint joint="slide16" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge17" class="even_hinge">
+      <joint joint="hinge17" coef="1" />
+      <joint joint="hinge16" coef="-1" />
+    </fixed>
+    <fixed name="even_slide18" class="even_slide">
+      <joint joint="slide18" coef="1" />
+      <joint joint="slide17" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge18" class="even_hinge">
+      <joint joint="hinge18" coef="1" />
+      <joint joint="hinge17" coef="-1" />
+    </fixed>
+    <fixed name="even_slide19" class="even_slide">
+      <joint joint="slide19" coef="1" />
+      <joint joint="slide18" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge19" class="even_hinge">
+      <joint joint="hinge19" coef="1" />
+      <joint joint="hinge18" coef="-1" />
+    </fixed>
+    <fixed name="even_slide20" class="even_slide">
+      <joint joint="slide20" coef="1" />
+      <joint joint="slide19" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge20" class="even_hinge">
+      <joint joint="hinge20" coef="1" />
+      <joint joint="hinge19" coef="-1" />
+    </fixed>
+    <fixed name="even_slide22" class="even_slide">
+      <joint joint="slide22" coef="1" />
+      <joint joint="slide21" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge22" class="even_hinge">
+      <joint joint="hinge22" coef="1" />
+      <joint joint="hinge21" coef="-1" />
+    </fixed>
+    <fixed name="even_slide23" class="even_slide">
+      <joint joint="slide23" coef="1" />
+      <joint joint="slide22" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge23" class="even_hinge">
+      <joint joint="hinge23" coef="1" />
+      <joint joint="hinge22" coef="-1" />
+    </fixed>
+    <fixed name="even_slide24" class="even_slide">
+      <joint joint="slide24" coef="1" />
+      <joint joint="slide23" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge24" class="even_hinge">
+      <joint joint="hinge24" coef="1" />
+      <joint joint="hinge23" coef="-1" />
+    </fixed>
+    <fixed name="even_slide25" class="even_slide">
+      <joint joint="slide25" coef="1" />
+      <joint joint="slide24" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge25" class="even_hinge">
+      <joint joint="hinge25" coef="1" />
+      <joint joint="hinge24" coef="-1" />
+    </fixed>
+    <fixed name="even_slide26" class="even_slide">
+      <joint joint="slide26" coef="1" />
+      <joint joint="slide25" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge26" class="even_hinge">
+      <joint joint="hinge26" coef="1" />
+      <joint joint="hinge25" coef="-1" />
+    </fixed>
+    <fixed name="even_slide27" class="even_slide">
+      <joint joint="slide27" coef="1" />
+      <joint joint="slide26" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge27" class="even_hinge">
+      <joint joint="hinge27" coef="1" />
+      <joint joint="hinge26" coef="-1" />
+    </fixed>
+    <fixed name="even_slide28" class="even_slide">
+      <joint joint="slide28" coef="1" />
+      <joint joint="slide27" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge28" class="even_hinge">
+      <joint joint="hinge28" coef="1" />
+      <joint joint="hinge27" coef="-1" />
+    </fixed>
+    <fixed name="even_slide29" class="even_slide">
+      <joint joint="slide29" coef="1" />
+      <joint joint="slide28" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge29" class="even_hinge">
+      <joint joint="hinge29" coef="1" />
+      <joint joint="hinge28" coef="-1" />
+    </fixed>
+    <fixed name="even_slide30" class="even_slide">
+      <joint joint="slide30" coef="1" />
+      <joint joint="slide29" coef="-1" />
+    </fixed>
+    <fixed name="even_hinge30" class="even_hinge">
+      <joint joint="hinge30" coef="1" />
+      <joint joint="hinge29" coef="-1" />
     </fixed>
   </tendon>
   <actuator>

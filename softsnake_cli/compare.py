@@ -96,6 +96,8 @@ def _job(args: argparse.Namespace, studies, videos: bool):
 
 def _print_result(cv, written: dict, wall: float) -> None:
     verdict = "PASSED" if cv.passed else "FAILED"
+    if cv.passed and cv.deviations:
+        verdict += f" with {len(cv.deviations)} documented deviation(s)"
     print(f"\nCross-validation {verdict} ({wall:.0f} s):")
     for line in cv.verdict_lines():
         print(line)

@@ -14,17 +14,11 @@ LAW_PATHS = ("numpy", "plugin")
 ACTUATIONS = ("spatial", "fixed")
 ROOTS = ("tail", "middle")
 LINKS_RANGE = (2, 32)
-DEFAULT_LINKS = 5
+DEFAULT_LINKS = 10
 # The defaults of the fields the coordinate maps need too (softsnake_mj.model.coordinates):
 # one place, so a model built with MjcfOptions() and a pose mapped without options agree.
-DEFAULT_ACTUATION = "spatial"
-DEFAULT_ROOT = "tail"
-
-
-# What both ends of the accuracy-speed table share (``fast()``, ``accurate()``): fixed actuator
-# tendons with their damping on the joints (implicit under Euler), the root in the middle, the
-# law compiled in the plugin (docs/mujoco.md, "Accuracy against speed").
-_PRESET_MECHANISM = dict(actuation="fixed", integrator="Euler", law_path="plugin", root="middle")
+DEFAULT_ACTUATION = "fixed"
+DEFAULT_ROOT = "middle"
 
 
 @dataclass(frozen=True)
@@ -32,9 +26,11 @@ class MjcfOptions:
     """How the continuum snake is discretised for MuJoCo.
 
     Attributes:
-        links_per_module: rigid links (joint pairs) per soft module, in [2, 32]. The default 5
-            puts every skin ring either on a link node or half-way between two (exact Bezier
-            midpoints), and bends within the stated discretisation error (``docs/mujoco.md``).
+        links_per_module: rigid links (joint pairs) per soft module, in [2, 32]. The default 10
+            puts every skin ring on a link node or half-way between two (exact Bezier
+            midpoints) and is the smallest count that meets the validation envelope's targets
+            (fewer links swim measurably fast: ``docs/validation.md``, "Choosing the
+            defaults").
         coupling: "equality" (the links of a module keep equal joint values: constant
             curvature as the reference; realised by stiff, implicitly damped fixed tendons
             between consecutive joints, see :func:`softsnake_mj.model.coupling_gains` for why
@@ -44,12 +40,14 @@ class MjcfOptions:
             slices for "volume"; compiled per ``law_path``), "native" (MuJoCo's own contacts
             and fluid model approximating the law, see ``docs/mujoco.md``) or "none" (no
             water, whatever ``WaterParams.model`` says).
-        timestep: physics step [s]; None derives it from the stiffest mode
-            (:func:`softsnake_mj.model.derive_timestep`).
-        integrator: MuJoCo integrator; "implicitfast" treats the stiff tendon damping
-            implicitly (explicit ones diverge within milliseconds at eta = 90 N s/m). "RK4"
-            cannot run the "points" water (rejected where the model is stepped:
-            :func:`softsnake_mj.water.check_integrator`).
+        timestep: physics step [s]; None derives it from the stiffest mode and, for the
+            skin law, the explicit support damping (:func:`softsnake_mj.model.derive_timestep`).
+        integrator: MuJoCo integrator (default "Euler": with fixed actuators the stiff
+            actuator damping is joint damping, which Euler treats implicitly, and the water's
+            drag stays explicit and cheap). "implicitfast" treats tendon damping implicitly
+            too (needed with spatial actuators: explicit, they diverge within milliseconds
+            at eta = 90 N s/m). "RK4" cannot run the "points" water (rejected where the
+            model is stepped: :func:`softsnake_mj.water.check_integrator`).
         native: the "native" water's MuJoCo coefficients; None derives them from
             ``WaterParams`` (:func:`softsnake_mj.water.native_coefficients`), otherwise these
             values are used as given (the hook the cross-validation fits them through).
@@ -60,52 +58,52 @@ class MjcfOptions:
             or "plugin" (the same law compiled as a MuJoCo passive-force plugin, built at
             first use: no Python per step, batches with ``mujoco.rollout``; where it cannot be
             built, a warning and the numpy path). Ignored by the other water models.
-        actuation: the actuators' kinematics: "spatial" (tendons through a site on every
-            node, 2 per module) or "fixed" (fixed tendons l = sum s_k + r sum theta_k, the
+        actuation: the actuators' kinematics: "fixed" (default; fixed tendons
+            l = sum s_k + r sum theta_k, the
             reference's l = L + r phi exactly, with the actuator damping as joint damping
             on the coupled manifold, which every integrator treats implicitly;
-            ``docs/mujoco.md``, "Fixed actuators").
+            ``docs/mujoco.md``, "Fixed actuators") or "spatial" (tendons through a site on
+            every node, 2 per module: a chord, not the arc, of a bent module).
         transient_substeps: physics substeps per step during ``transient_time`` after the
-            start (1: none): the violent joint rates of a stepped-on gait are where the
-            first-order step error builds up (``docs/mujoco.md``, "Momentum").
+            start (default 16; 1: none): the violent joint rates of a stepped-on gait are where
+            the first-order step error builds up (``docs/mujoco.md``, "Momentum").
         transient_time: how long the start is refined [s].
-        root: which link carries the free joint: "tail" (link0, the reference's base) or
-            "middle" (the middle node; the chain branches both ways, which cuts the step's
-            momentum error, ``docs/mujoco.md``, "Momentum"). The reference coordinates are
-            the same either way (:func:`softsnake_mj.model.qpos_from_reference`'s ``root``).
+        root: which link carries the free joint: "middle" (default: the middle node; the
+            chain branches both ways, which cuts the step's momentum error,
+            ``docs/mujoco.md``, "Momentum") or "tail" (link0, the reference's base). The
+            reference coordinates are the same either way
+            (:func:`softsnake_mj.model.qpos_from_reference`'s ``root``).
     """
 
     links_per_module: int = DEFAULT_LINKS
     coupling: str = "equality"
     water: str = "points"
     timestep: float | None = None
-    integrator: str = "implicitfast"
+    integrator: str = "Euler"
     native: NativeCoefficients | None = None
     law_path: str = "plugin"
     actuation: str = DEFAULT_ACTUATION
-    transient_substeps: int = 1
+    transient_substeps: int = 16
     transient_time: float = 0.25
     root: str = DEFAULT_ROOT
 
     @classmethod
     def fast(cls, **overrides: object) -> MjcfOptions:
         """The fast end of the accuracy-speed table (``benchmarks/mujoco_tradeoff.py``,
-        ``docs/mujoco.md``, "Accuracy against speed"): 5 links, fixed actuators, Euler at
-        1/240 s with the start refined 16x, the root in the middle, the law in the compiled
-        plugin. Measured against the reference: every paper verdict passes; swimming speed
-        gait 1 x1.05, gait 2 x1.21 (the 5-link chain's geometry); ~110x real time for the
-        bare step, ~280x batched on 2 threads. ``overrides`` replace single fields."""
-        base = dict(links_per_module=5, timestep=1 / 240, transient_substeps=16)
-        return cls(**{**_PRESET_MECHANISM, **base, **overrides})
+        ``docs/validation.md``, "Accuracy against speed"): the default mechanism with 5
+        links per module at 1/240 s (the start refined 16x). Every paper verdict passes; the
+        5-link chain swims measurably fast on other waves. ``overrides`` replace single
+        fields."""
+        return cls(**{**dict(links_per_module=5, timestep=1 / 240), **overrides})
 
     @classmethod
     def accurate(cls, **overrides: object) -> MjcfOptions:
-        """The accurate end: 10 links, fixed actuators, Euler at 1/960 s with the start
-        refined 8x, the root in the middle, the law in the plugin. Measured: every paper
-        verdict passes, speed gait 1 x0.995, gait 2 x0.993, head path RMS 0.014 / 0.016 body
-        lengths; ~4x slower than the same at 1/240 s, for path differences of ~1e-3 L."""
-        base = dict(links_per_module=10, timestep=1 / 960, transient_substeps=8)
-        return cls(**{**_PRESET_MECHANISM, **base, **overrides})
+        """The accurate end: the default mechanism and 10 links at 1/960 s with the start
+        refined 8x (the step's error on the paths a few times smaller than the defaults',
+        at about half their speed). ``overrides`` replace single fields."""
+        return cls(
+            **{**dict(links_per_module=10, timestep=1 / 960, transient_substeps=8), **overrides}
+        )
 
     def __post_init__(self) -> None:
         lo, hi = LINKS_RANGE

@@ -39,6 +39,14 @@ def trajectory_model(
     return params, water, links_per_module
 
 
+def pose_actuation(traj: Trajectory) -> str:
+    """The coordinate map to pose ``traj`` with: a MuJoCo trajectory's own actuation (its
+    bend and extension came from that map; "spatial" for runs that did not record it), and
+    for a reference trajectory "spatial", whose nodes lie on the reference arcs exactly."""
+    solver = (traj.metadata or {}).get("solver", {})
+    return str(solver.get("actuation", "spatial")) if traj.backend == "mujoco" else "spatial"
+
+
 def base_rotation(traj: Trajectory, i: int, params: SnakeParams, water: WaterParams) -> np.ndarray:
     """Base frame R_b (3, 3) at sample i, fitted to the first skin ring (module docstring).
 

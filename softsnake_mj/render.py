@@ -30,7 +30,7 @@ from custom_model.progress import is_terminal
 from custom_model.trajectory import Trajectory
 
 from .options import MjcfOptions
-from .pose import base_rotation, trajectory_model, trajectory_qpos
+from .pose import base_rotation, pose_actuation, trajectory_model, trajectory_qpos
 from .renderer import (
     DEFAULT_SIZE,
     FPS_RANGE,
@@ -109,6 +109,7 @@ class _TrajectoryView:
         w, h = size
         # Posed, never stepped: a fixed timestep skips the generator's stability analysis.
         options = MjcfOptions(links_per_module=self.links, timestep=POSE_TIMESTEP)
+        self.layout = (pose_actuation(traj), options.root)
         xml = scene_xml(self.params, self.water, options, offscreen=(w, h))
         self.model = mujoco.MjModel.from_xml_string(xml)
         self.data = mujoco.MjData(self.model)
@@ -117,7 +118,7 @@ class _TrajectoryView:
 
     def pose(self, i: int) -> None:
         m, d = self.model, self.data
-        d.qpos[:] = trajectory_qpos(self.traj, i, self.params, self.water, self.links)
+        d.qpos[:] = trajectory_qpos(self.traj, i, self.params, self.water, self.links, *self.layout)
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)  # the tracking cameras follow the subtree CoM
         mujoco.mj_camlight(m, d)

@@ -212,6 +212,8 @@ def _stats(snake: SnakeModel, duration: float, wall: float, n_steps: int) -> Muj
         water=snake.water,
         coupling=o.coupling,
         integrator=o.integrator,
+        actuation=o.actuation,
+        root=o.root,
     )
 
 

@@ -15,8 +15,8 @@ class MujocoStats(RunStats):
     Attributes:
         timestep: the physics step [s].
         steps_per_s: physics steps per wall-clock second [1/s].
-        links_per_module, water, coupling, integrator: the ``MjcfOptions`` that ran (water:
-            the acting water, :func:`softsnake_mj.water.acting_water`).
+        links_per_module, water, coupling, integrator, actuation, root: the ``MjcfOptions``
+            that ran (water: the acting water, :func:`softsnake_mj.water.acting_water`).
     """
 
     timestep: float
@@ -25,6 +25,8 @@ class MujocoStats(RunStats):
     water: str
     coupling: str
     integrator: str
+    actuation: str = "spatial"
+    root: str = "tail"
 
     def to_dict(self) -> dict[str, Any]:
         """The keys of ``metadata["solver"]`` in the order reports have always had."""
@@ -38,5 +40,7 @@ class MujocoStats(RunStats):
             "water": self.water,
             "coupling": self.coupling,
             "integrator": self.integrator,
+            "actuation": self.actuation,
+            "root": self.root,
             **self.extra,
         }

@@ -105,8 +105,8 @@ def qvel_from_reference(
     scale = float(np.abs(qd[6:]).max()) if qd.size > 6 else 0.0
     if scale > 0.0:
         eps = 1e-6
-        hi = qpos_from_reference(q + eps * qd / scale, params, N, actuation)
-        lo = qpos_from_reference(q - eps * qd / scale, params, N, actuation)
+        hi = qpos_from_reference(q + eps * qd / scale, params, N, actuation, root)
+        lo = qpos_from_reference(q - eps * qd / scale, params, N, actuation, root)
         qvel[6:] = (hi[7:] - lo[7:]) / (2 * eps) * scale
     return qvel
 

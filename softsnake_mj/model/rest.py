@@ -56,7 +56,8 @@ def _solve_joint(params: SnakeParams, N: int, target: np.ndarray) -> np.ndarray:
 def rest_shape_prediction(
     params: SnakeParams, pressures: np.ndarray, links_per_module: int
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Bend phi [rad] and extension [m] per module the equality-coupled chain must rest at.
+    """Bend phi [rad] and extension [m] per module the equality-coupled chain with spatial
+    actuator tendons must rest at (fixed ones rest at the reference's exactly).
 
     N d_k(theta, s) = L0 + k_p P_k / K for both actuators (d_k the exact chords of
     :func:`tendon_chords`), solved by Newton's method and mapped by
@@ -71,5 +72,5 @@ def rest_shape_prediction(
         theta, slide = _solve_joint(params, N, target[j])
         qpos[7 + 2 * j * N : 7 + 2 * (j + 1) * N : 2] = slide
         qpos[8 + 2 * j * N : 8 + 2 * (j + 1) * N : 2] = theta
-    q = reference_from_qpos(qpos, params, N)
+    q = reference_from_qpos(qpos, params, N, "spatial", "tail")  # the spatial chords, tail layout
     return (q[6::2] - q[7::2]) / (2 * r), 0.5 * (q[6::2] + q[7::2])

@@ -17,6 +17,7 @@ from custom_model.params import SnakeParams, WaterParams
 from ..options import MjcfOptions
 from ..water.coefficients import water_coefficients
 from ..water.mode import acting_water
+from ..water.step import MAX_DAMPING_STEP
 from .assemble import probe_model
 from .coordinates import floating_qpos
 from .geometry import chain_geometry
@@ -169,16 +170,42 @@ def stability_limit(
     return lo
 
 
+def support_damping_rate(
+    model: mujoco.MjModel, params: SnakeParams, water: WaterParams, links_per_module: int
+) -> float:
+    """The explicit support damping's rate max_b c_w n_b / m_b [1/s] of the floating chain
+    (n_b the blend weights of the keel points link b carries, m_b its mass): the rate the
+    "points" law's step compares with MAX_DAMPING_STEP / dt (``softsnake_mj.water.step``)."""
+    geo = chain_geometry(params, water, links_per_module)
+    ring = geo.keel_points() // geo.sigma.size
+    k, f = geo.ring_body[ring], geo.ring_frac[ring]
+    wet = np.zeros(geo.nb + 1)
+    np.add.at(wet, k, 1.0 - f)
+    np.add.at(wet, k + 1, f)
+    obj = mujoco.mjtObj.mjOBJ_BODY
+    mass = np.array(
+        [model.body_mass[mujoco.mj_name2id(model, obj, f"link{b}")] for b in range(geo.nb)]
+    )
+    return water.support_damping * float(np.max(wet[: geo.nb] / mass))
+
+
 def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
     """The default step [s]: a safety fraction of :func:`stability_limit` (SAFETY, or
     SAFETY_NATIVE for the native water), at most (eta / K) / RELAXATION_STEPS (accuracy:
-    resolve the actuators' relaxation time even where nothing limits stability), rounded down
-    to a divisor of 1/30 s so that the paper's 30 Hz outputs fall on steps. The law path
-    (``MjcfOptions.law_path``) does not change it: both paths split the same steps where the
-    support damping needs it (``water.step``)."""
+    resolve the actuators' relaxation time even where nothing limits stability) and, where the
+    skin law acts ("points"), at most MAX_DAMPING_STEP over :func:`support_damping_rate` (so
+    a floating step never needs the split of ``softsnake_mj.water.step``: the split is for a
+    splash or a deep roll, and Python-free runs, which damp instead of splitting, then take
+    the same steps as ``simulate``), rounded down to a divisor of 1/30 s so that the paper's
+    30 Hz outputs fall on steps. The law path (``MjcfOptions.law_path``) does not change it."""
     model = probe_model(params, water, options, 1e-3)
-    native = acting_water(water, options) == "native"
-    step = (SAFETY_NATIVE if native else SAFETY) * stability_limit(model, params, water, options)
+    mode = acting_water(water, options)
+    step = (SAFETY_NATIVE if mode == "native" else SAFETY) * stability_limit(
+        model, params, water, options
+    )
     if params.damping > 0.0:
         step = min(step, params.damping / params.stiffness / RELAXATION_STEPS)
+    if mode == "points" and water.model == "points" and water.support_damping > 0.0:
+        rate = support_damping_rate(model, params, water, options.links_per_module)
+        step = min(step, MAX_DAMPING_STEP / rate)
     return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * step)))

@@ -16,8 +16,12 @@ any wiggle, and a uniformly random policy earned 60 % of the old ``swim`` maximu
 oscillations cancel. The rate factor 1 - mean(|u_t - u_(t-1)|) / 2 (u the normalised
 commands) costs a random policy a third and a 15 Hz bang-bang command everything: the jerky
 actuation that swam 90 times gait 1 is not what the real actuators can do. The targets come from
-gaits that swim well: ``DEFAULT_TARGET_SPEED`` is what the fast serpentine wave (omega = 2 rad/s)
-reaches on the "points" water.
+gaits that swim well, per water (``TARGET_SPEEDS``): the steady speed of the fastest serpentine
+wave of SPEC 5 (1.5 +- 1.5 bar, omega <= 1 / tau = 5 rad/s, the valves' corner frequency) on that
+water with the default lag. The waters differ by a factor 30 (5.6 mm/s on "points" and "native",
+168 mm/s on "volume", whose light skin friction C_t = 0.02 lets a body slide along its axis): one
+target for all saturated the volume water's reward at 5 % of what its gaits reach, and a random
+policy's rectified jitter of the averaged speed earned 13-19 % of the maximum there.
 
 Pressure dynamics: the tasks run with the actuator lag of SPEC 4c,
 ``pressure_time_constant`` = DEFAULT_PRESSURE_TIME_CONSTANT (0.2 s) unless told otherwise:
@@ -76,7 +80,18 @@ DOMAIN_NAME = "soft_snake"
 CONTROL_TIMESTEP = 1.0 / 30.0  # s, the paper's 30 Hz
 DEFAULT_TIME_LIMIT = 30.0  # s, as the suite's swimmer
 DEFAULT_PRESSURE_TIME_CONSTANT = 0.2  # s, valve + tubing lag of the actuators (docstring)
-DEFAULT_TARGET_SPEED = 0.02  # body lengths/s: the omega = 2 rad/s wave's 9 mm/s on "points"
+# body lengths/s (n L0 = 0.45 m) per water: the fastest serpentine wave's steady speed at the
+# default lag and MjcfOptions(), rounded down (docs/suite.md, "Target speeds"): "points" the
+# omega = 2 rad/s, delta = pi/8 wave's 5.6 mm/s (native 5.8 mm/s: the same target, its
+# approximation); "volume" the omega = 5 rad/s, delta = pi/2 wave's 168 mm/s.
+TARGET_SPEEDS = {"points": 0.012, "native": 0.012, "volume": 0.37}
+# (omega [rad/s], delta [rad]) of the wave each target is measured from (tests replay it).
+TARGET_GAITS = {
+    "points": (2.0, math.pi / 8),
+    "native": (2.0, math.pi / 8),
+    "volume": (5.0, math.pi / 2),
+}
+DEFAULT_TARGET_SPEED = TARGET_SPEEDS["points"]  # body lengths/s (also the Warp env's, native)
 SPEED_AVERAGING_TIME = 1.0  # s, time constant of the averaged speed the rewards read
 DEFAULT_HEADING_RANGE = math.pi / 6  # rad, swim's direction offset from the initial heading
 DEFAULT_TARGET_DISTANCE = (0.1, 0.3)  # m from the initial head
@@ -88,6 +103,15 @@ def start_qpos(physics: SnakePhysics, q: np.ndarray) -> np.ndarray:
     give it (links per module, ``MjcfOptions.actuation`` and ``root``)."""
     o = physics.config.options
     return qpos_from_reference(q, physics.config.params, o.links_per_module, o.actuation, o.root)
+
+
+def target_speed_for(water: str, target_speed: float | None = None) -> float:
+    """The task's target speed [body lengths/s]: ``target_speed`` if given, else the water's
+    (``TARGET_SPEEDS``: what the fastest wave swims there, so the reward saturates where good
+    gaits do, not where one water's gaits happen to)."""
+    if water not in WATERS:
+        raise ValueError(f"soft_snake water must be one of {WATERS}, got {water!r}")
+    return TARGET_SPEEDS[water] if target_speed is None else float(target_speed)
 
 
 def speed_reward(speed: float, target_speed: float) -> float:
@@ -370,7 +394,7 @@ def swim(
     random=None,
     water: str = "points",
     links_per_module: int | None = None,
-    target_speed: float = DEFAULT_TARGET_SPEED,
+    target_speed: float | None = None,
     heading_range: float = DEFAULT_HEADING_RANGE,
     pressure_time_constant: float = DEFAULT_PRESSURE_TIME_CONSTANT,
     action_units: str = "normalized",
@@ -381,7 +405,9 @@ def swim(
     mjcf_options: MjcfOptions | None = None,
 ) -> control.Environment:
     """The ``swim`` task (module docstring); ``random`` seeds the heading and direction;
-    ``pressure_time_constant`` [s] replaces ``params``' own; ``links_per_module`` (default 5),
+    ``target_speed`` [body lengths/s] (None: the water's, ``TARGET_SPEEDS``);
+    ``pressure_time_constant`` [s] replaces ``params``' own; ``links_per_module`` (default
+    ``MjcfOptions()``'s),
     ``law_path`` (default "plugin") and ``mjcf_options`` choose the model (:func:`configure`)."""
     params, water_params, physics = configure(
         water,
@@ -393,7 +419,8 @@ def swim(
         law_path=law_path,
         mjcf_options=mjcf_options,
     )
-    task = Swim(params, water_params, heading_range, target_speed, action_units, random=random)
+    speed = target_speed_for(water, target_speed)
+    task = Swim(params, water_params, heading_range, speed, action_units, random=random)
     return _environment(physics, task, time_limit, environment_kwargs)
 
 
@@ -403,7 +430,7 @@ def swim_to_target(
     water: str = "points",
     links_per_module: int | None = None,
     target_distance: tuple[float, float] = DEFAULT_TARGET_DISTANCE,
-    target_speed: float = DEFAULT_TARGET_SPEED,
+    target_speed: float | None = None,
     pressure_time_constant: float = DEFAULT_PRESSURE_TIME_CONSTANT,
     action_units: str = "normalized",
     law_path: str | None = None,
@@ -412,7 +439,8 @@ def swim_to_target(
     environment_kwargs: dict | None = None,
     mjcf_options: MjcfOptions | None = None,
 ) -> control.Environment:
-    """The ``swim_to_target`` task; ``random`` seeds the heading and the target."""
+    """The ``swim_to_target`` task; ``random`` seeds the heading and the target;
+    ``target_speed`` as for :func:`swim` (the approach speed's)."""
     params, water_params, physics = configure(
         water,
         links_per_module,
@@ -423,9 +451,8 @@ def swim_to_target(
         law_path=law_path,
         mjcf_options=mjcf_options,
     )
-    task = SwimToTarget(
-        params, water_params, target_distance, target_speed, action_units, random=random
-    )
+    speed = target_speed_for(water, target_speed)
+    task = SwimToTarget(params, water_params, target_distance, speed, action_units, random=random)
     return _environment(physics, task, time_limit, environment_kwargs)
 
 

@@ -125,8 +125,11 @@ class WarpBatch:
         return self._first_bad.numpy().copy()
 
     def check_capacity(self) -> None:
-        """RuntimeError if any world overflowed its contact or constraint buffers."""
+        """RuntimeError if any world that did not diverge overflowed its contact or
+        constraint buffers (a diverged world's overflow is a symptom: its divergence, with
+        the time, is what it reports)."""
         over = self.data.overflow.numpy()
+        over[self.first_bad_step >= 0] = 0
         if np.any(over != 0):
             worlds = np.flatnonzero(over != 0)
             raise RuntimeError(

@@ -156,6 +156,10 @@ def run_batch(
             ``MjcfOptions(water="native")``.
         device: warp device ("cpu", "cuda:0"); None: CUDA when present, else CPU.
         output_rate: samples per second overriding each ``scenario.output_rate`` [Hz].
+
+    The start's refinement (``MjcfOptions.transient_substeps``) is not applied on the device:
+    every world steps at the options' step from t = 0 (compare with ``simulate`` at
+    ``transient_substeps=1``).
     """
     options = options or MjcfOptions(water="native")
     if options.water not in BATCHED_WATERS:

@@ -17,6 +17,7 @@ from custom_model.params import WaterParams
 from custom_model.water import make_water_law
 
 from ..model.geometry import ChainGeometry
+from .skin_compiled import skin_points
 
 
 class SkinKernel:
@@ -82,7 +83,25 @@ class SkinKernel:
         )
 
     def points(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
-        """Skin positions and velocities (R, n_sigma, 3) [m, m/s] (after mj_step1/mj_forward)."""
+        """Skin positions and velocities (R, n_sigma, 3) [m, m/s] (after mj_step1/mj_forward),
+        compiled (:func:`softsnake_mj.water.skin_compiled.skin_points`)."""
+        rows = self.rows
+        _, pts, vel = skin_points(
+            data.xpos[rows],
+            data.xanchor[self.hinge_ids],
+            data.xmat[rows],
+            data.qpos[self.hinge_qpos_ring],
+            data.cvel[rows],
+            data.subtree_com[self.root_body],
+            self.k,
+            self.f,
+            self.rcos[0],
+            self.rsin[0],
+        )
+        return pts, vel
+
+    def points_numpy(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`points` in numpy (its oracle)."""
         centre = self.ring_centres(data)
         frame = data.xmat[self.rows].reshape(-1, 3, 3)[self.k]
         ang = self.f * data.qpos[self.hinge_qpos][np.minimum(self.k, self.nb - 2)]

@@ -12,10 +12,17 @@ evaluated on slices sampled from the deformed chain, at the law's own slice xi (
   link k's turned by f times the hinge angle about the hinge axis (the link's y, which is the
   slice's y: the hull side);
 - hull centre c = backbone point + e y (e = ``hull_offset``), tangent t = the frame's z;
-- velocity and angular velocity blended from the two bodies' rigid motions with the weights
-  (1 - f', f'), and the slice's force (at c) and moment shared by the two bodies with the same
-  weights, so force and velocity stay power-conjugate (the applied wrench does the work
-  F . v_c + M . omega);
+- the velocity of c is the time derivative of that sampling map, exact for the chain: the
+  Bezier weights times the rigid velocities of the points they weigh (node k on body k, the
+  anchor and node k+1 on body k+1), the turn of e y with link k, and the move of f' with the
+  slide; the angular velocity is the frame's, (1 - f) omega_k + f omega_(k+1);
+- the slice's force (at c) and moment act through the transpose of the same map (the force at
+  the three points with the Bezier weights, the moment e y x F on body k, the slide's share as
+  an equal and opposite pair along link k's z at the anchor, the moment with (1 - f, f)), so
+  force and velocity are power-conjugate (the applied wrench does the work F . v_c + M . omega);
+  blending the two bodies' rigid velocities at c instead misses the velocity of c by O(L theta'
+  / N) where the links turn, and that error in the lateral drag's impulse turned the swimmers
+  (docs/volume.md, "The sample velocity");
 - ds = weight L_j, L_j the module's current length (the arc through its nodes, as
   ``reference_from_qpos`` measures it).
 
@@ -38,7 +45,32 @@ from custom_model.water.base import WetSamples
 from custom_model.water.volume import VolumeForces
 
 from ..model.geometry import ChainGeometry, hinge_sides
+from ..options import DEFAULT_ACTUATION
 from .skin import SkinKernel
+
+
+@dataclasses.dataclass(frozen=True)
+class SliceMap:
+    """The terms of the sampling map at one state that its transpose (the wrenches) needs.
+
+    Attributes:
+        near: (S,) the Bezier weight (1 - f')^2 of node k (link k's share of the force).
+        node: (S, 3) node k [m]; far: (S, 3) the weighted points of link k + 1,
+            2 f'(1 - f') a_k + f'^2 x_(k+1) [m]; anchor: (S, 3) the hinge anchor a_k [m].
+        axis: (S, 3) link k's z (the slide's direction at the anchor).
+        side: (S, 3) e y, the hull centre's offset from the backbone [m] (turns with link k).
+        dc_du: (S, 3) the move of c per unit slide through f' [-].
+        turn: (S,) f, link k + 1's share of the slice's angular velocity and moment.
+    """
+
+    near: np.ndarray
+    node: np.ndarray
+    far: np.ndarray
+    anchor: np.ndarray
+    axis: np.ndarray
+    side: np.ndarray
+    dc_du: np.ndarray
+    turn: np.ndarray
 
 
 class HullKernel:
@@ -51,7 +83,7 @@ class HullKernel:
         geometry: its chain; params: the robot (g for the buoyancy, L0); water: "volume".
         actuation: ``MjcfOptions.actuation``: how a module's length is read from the joints,
             as ``reference_from_qpos`` does ("spatial": the arc through the nodes; "fixed":
-            L0 + the sum of the slides).
+            L0 + the sum of the slides); the default is ``MjcfOptions``'.
 
     Besides the slices it carries a :class:`SkinKernel` of the skin points with no law on
     them (the backbone and skin outputs; under "volume" the skin points carry no force).
@@ -63,7 +95,7 @@ class HullKernel:
         geometry: ChainGeometry,
         params: SnakeParams,
         water: WaterParams,
-        actuation: str = "spatial",
+        actuation: str = DEFAULT_ACTUATION,
     ) -> None:
         geo = geometry
         self.actuation = actuation
@@ -89,6 +121,7 @@ class HullKernel:
         self.hinge_all = self.skin.hinge_qpos
         self.slide_qpos = self.slide_all[k]  # slide k+1 sets node k's hinge side u
         self.hinge_qpos = self.hinge_all[k]  # hinge k+1 turns link k+1 against link k
+        self.slide_dof = model.jnt_dofadr[np.array(slides)][k]  # its rate moves f'
         self.offset = water.hull_offset
         # Bounds of the damping rates for the substep criterion (docs/volume.md, "MuJoCo"):
         # the largest drag gain per unit speed and the linear heave gain, per slice length.
@@ -103,16 +136,6 @@ class HullKernel:
         roll_inertia = model.body_inertia[self.links, 2]
         self.roll_rate_per_length = water.roll_damping / roll_inertia
         self.u0, self.w_side = hinge_sides(params, geo.N, 0.0)
-        # Hot path: the Bezier weights over [nodes; anchors] (S, 2 nb - 1) and the blend
-        # weights (S, nb) keep a fixed pattern; each step writes their values in one go.
-        n_s, nb = k.size, geo.nb
-        self._bezier = np.zeros((n_s, 2 * nb - 1))
-        self._bezier_at = np.concatenate(
-            (self.rows * (2 * nb - 1) + k, self.rows * (2 * nb - 1) + nb + k)
-        )
-        self._bezier_at = np.concatenate((self._bezier_at, self.rows * (2 * nb - 1) + k + 1))
-        self._blend = np.zeros((n_s, nb))
-        self._blend_at = np.concatenate((self.rows * nb + k, self.rows * nb + k + 1))
 
     # -- geometry ---------------------------------------------------------------------------
     def module_lengths(self, qpos: np.ndarray) -> np.ndarray:
@@ -127,59 +150,100 @@ class HullKernel:
         chord = np.sqrt(u * u + w * w + 2 * u * w * np.cos(theta))
         return (chord / np.sinc(theta * (0.5 / np.pi))).reshape(self.n, self.N).sum(axis=1)
 
-    def bezier_fraction(self, qpos: np.ndarray) -> np.ndarray:
-        """The Bezier parameter f' (S,) of each slice: the one that puts it at its fraction f
-        of the node-to-node arc. A straight step's Bezier runs 2 u f' + (w - u) f'^2 from
-        node k (u, w the anchor's distances to the nodes), uniform in f' only when u = w:
-        f' solves 2 u f' + (w - u) f'^2 = f (u + w) (bent steps add O(theta^2) to it)."""
+    def bezier_fraction(self, qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The Bezier parameter f' (S,) of each slice, the one that puts it at its fraction f
+        of the node-to-node arc, and its derivative df'/du (S,) [1/m] by the hinge side u
+        (the slide). A straight step's Bezier runs 2 u f' + (w - u) f'^2 from node k (u, w
+        the anchor's distances to the nodes), uniform in f' only when u = w: f' solves
+        2 u f' + (w - u) f'^2 = f (u + w), i.e. f' = f (u + w) / (u + D) with
+        D = sqrt(u^2 + f (w^2 - u^2)), dD/du = u (1 - f) / D (bent steps add O(theta^2))."""
         u = self.u0 + qpos[self.slide_qpos]
         w = self.w_side
         f = self.frac
-        return f * (u + w) / (u + np.sqrt(u * u + (w - u) * f * (u + w)))
+        root = np.sqrt(u * u + (w - u) * f * (u + w))
+        den = u + root
+        fb = f * (u + w) / den
+        dfb = f * (den - (u + w) * (1.0 + u * (1.0 - f) / root)) / (den * den)
+        return fb, dfb
 
-    def blend(self, fb: np.ndarray) -> np.ndarray:
-        """(S, nb) weights (1 - f', f') of each slice on its two bodies (a fresh array)."""
-        self._blend.flat[self._blend_at] = np.concatenate((1.0 - fb, fb))
-        return self._blend.copy()
-
-    def samples(self, data: mujoco.MjData) -> tuple[WetSamples, np.ndarray]:
+    def samples(self, data: mujoco.MjData) -> tuple[WetSamples, SliceMap]:
         """The law's samples at the state (after mj_step1, mj_forward or mj_fwdVelocity):
-        hull centres, their velocities, tangents, angular velocities and ds, and the
-        (S, nb) blend weights they were made with."""
-        links = self.links
+        hull centres, their velocities (the time derivative of the sampling map), tangents,
+        angular velocities and ds, and the map's terms the wrenches need."""
+        links, k, k1 = self.links, self.k, self.k1
         qpos = data.qpos
-        fb = self.bezier_fraction(qpos)
+        fb, dfb = self.bezier_fraction(qpos)
         g = 1.0 - fb
-        self._bezier.flat[self._bezier_at] = np.concatenate((g * g, 2.0 * fb * g, fb * fb))
-        nodes = np.concatenate((data.xpos[links], data.xanchor[self.skin.hinge_ids]))
-        centre = self._bezier @ nodes
-        frame = data.xmat[links][self.k]  # (S, 9) row-major: columns are the link's axes
+        b0, b1, b2 = (g * g)[:, None], (2.0 * fb * g)[:, None], (fb * fb)[:, None]
+        xpos = data.xpos[links]
+        node0, node1 = xpos[k], xpos[k1]
+        anchor = data.xanchor[self.skin.hinge_ids][k]
+        frame = data.xmat[links][k]  # (S, 9) row-major: columns are the link's axes
         ang = self.frac * qpos[self.hinge_qpos]  # turned uniformly in arc, as a circle's
         ca, sa = np.cos(ang)[:, None], np.sin(ang)[:, None]
         tangent = ca * frame[:, 2::3] - sa * frame[:, 0::3]  # link z turned by f theta about -y
-        c = centre + self.offset * frame[:, 1::3]
-        blend = self.blend(fb)
-        vel = blend @ data.cvel[links]  # [angular, linear at the c-frame origin]
-        omega = vel[:, :3]
-        v = vel[:, 3:] + cross(omega, c - data.subtree_com[self.root_body])
+        side = self.offset * frame[:, 1::3]  # e y: the hinge axis, the same in both links
+        far = b1 * anchor + b2 * node1  # body k+1's points, weighted
+        c = b0 * node0 + far + side
+        dc_du = (2.0 * g[:, None] * (anchor - node0) + 2.0 * fb[:, None] * (node1 - anchor)) * (
+            dfb[:, None]
+        )
+        cvel = data.cvel[links]  # [angular, linear at the c-frame origin o]
+        w0, w1 = cvel[k, :3], cvel[k1, :3]
+        o = data.subtree_com[self.root_body]
+        v = (
+            b0 * (cvel[k, 3:] + cross(w0, node0 - o))
+            + (b1 + b2) * cvel[k1, 3:]
+            + cross(w1, far - (b1 + b2) * o)
+            + cross(w0, side)
+            + dc_du * data.qvel[self.slide_dof][:, None]
+        )
+        f = self.frac[:, None]
+        omega = (1.0 - f) * w0 + f * w1
         ds = self.weight * self.module_lengths(qpos)[self.module]
-        return WetSamples(c, v, tangent, omega, ds), blend
+        smap = SliceMap(b0[:, 0], node0, far, anchor, frame[:, 2::3], side, dc_du, self.frac)
+        return WetSamples(c, v, tangent, omega, ds), smap
 
-    def forces(self, data: mujoco.MjData) -> tuple[WetSamples, VolumeForces, np.ndarray]:
-        """The samples, the law's per-slice result at the state and the blend weights."""
+    def forces(self, data: mujoco.MjData) -> tuple[WetSamples, VolumeForces, SliceMap]:
+        """The samples, the law's per-slice result at the state and the sampling map."""
         fast = self.__dict__.get("_compiled_step")
         if fast:  # compiled, once step_forces has made it (volume_compiled)
             return fast.forces(data)
-        s, blend = self.samples(data)
-        return s, self.law.slice_forces(s), blend
+        s, smap = self.samples(data)
+        return s, self.law.slice_forces(s), smap
+
+    def weights(self, smap: SliceMap) -> np.ndarray:
+        """(S, nb) share of each slice's force on its two bodies (b0 on link k, the rest on
+        link k + 1), for the damping-rate bound."""
+        out = np.zeros((self.k.size, self.nb))
+        out[self.rows, self.k] = smap.near
+        out[self.rows, self.k1] = 1.0 - smap.near
+        return out
 
     def wrench(
-        self, data: mujoco.MjData, s: WetSamples, out: VolumeForces, blend: np.ndarray
+        self, data: mujoco.MjData, s: WetSamples, out: VolumeForces, smap: SliceMap
     ) -> np.ndarray:
         """Per-body force and torque about the body CoM (nb, 6) of the slice forces (at the
-        hull centres) and moments, shared with the blend weights (S, nb)."""
-        per_slice = np.concatenate((out.force, cross(s.x, out.force) + out.moment), axis=1)
-        body = blend.T @ per_slice  # force and moment about the world origin
+        hull centres) and moments, through the transpose of the sampling map (``SliceMap``)."""
+        force, moment = out.force, out.moment
+        pull = np.einsum("ij,ij->i", smap.dc_du, force)[:, None] * smap.axis  # slide's share
+        near = smap.near[:, None]
+        at_anchor = cross(smap.anchor, pull)
+        f = smap.turn[:, None]
+        body_k = np.concatenate(
+            (
+                near * force - pull,
+                cross(near * smap.node, force) + cross(smap.side, force) - at_anchor
+                + (1.0 - f) * moment,
+            ),
+            axis=1,
+        )  # fmt: skip
+        body_k1 = np.concatenate(
+            ((1.0 - near) * force + pull, cross(smap.far, force) + at_anchor + f * moment), axis=1
+        )
+        body = np.zeros((self.nb, 6))  # force and moment about the world origin
+        np.add.at(body, self.k, body_k)
+        np.add.at(body, self.k1, body_k1)
         body[:, 3:] -= cross(data.xipos[self.links], body[:, :3])
         return body
 
@@ -191,7 +255,7 @@ class HullKernel:
             A bound [1/s] on the largest explicit damping rate of a body: the drag gain of a
             wet slice, dF/dv <= 2 k_max |v| + c_v 2R ds (k_max = 1/2 rho ds max(C_n 2R,
             C_t 2 pi R)) at the largest slice speed and length, times the slices a body
-            carries (blend-weighted) over its mass, and likewise the roll damping
+            carries (force-weighted) over its mass, and likewise the roll damping
             c_r ds / I_roll; ``finish_points_step`` substeps when dt times it exceeds its
             limit (the explicit damping would reverse a motion).
 
@@ -205,14 +269,14 @@ class HullKernel:
             fast = compiled_step(self)
         if fast:
             return fast(data)
-        s, out, blend = self.forces(data)
-        data.xfrc_applied[self.links] = self.wrench(data, s, out, blend)
+        s, out, smap = self.forces(data)
+        data.xfrc_applied[self.links] = self.wrench(data, s, out, smap)
         if not out.submerged.any():
             return 0.0
         # Bounds with the largest speed and slice length: cheaper than per-slice sums.
         vmax = float(np.sqrt(np.einsum("ij,ij->i", s.v, s.v).max()))
         ds_max = float(s.length.max())
-        carried = blend.sum(axis=0)  # slices per body, blend-weighted
+        carried = self.weights(smap).sum(axis=0)  # slices per body, force-weighted
         lin = (2 * self.quad_gain * vmax + self.lin_gain) * ds_max * (carried * self.inv_mass)
         roll = ds_max * carried * self.roll_rate_per_length
         return float(max(lin.max(), roll.max()))

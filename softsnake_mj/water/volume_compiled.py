@@ -41,11 +41,12 @@ from custom_model.water.volume import VERTICAL_LIMIT, VolumeForces
 if TYPE_CHECKING:
     import mujoco
 
-    from .volume import HullKernel
+    from .volume import HullKernel, SliceMap
 
-# Columns of the per-slice index table (S, 5) and value table (S, 2); the slice results are
-# ``CompiledHull.slices`` (7, S, 3): c, v, t, omega, force, moment and (ds, f', area).
-K, SLIDE, HINGE, MODULE, ANCHOR = range(5)
+# Columns of the per-slice index table (S, 6) and value table (S, 2); the slice results are
+# ``CompiledHull.slices`` (13, S, 3): c, v, t, omega, force, moment, (ds, f', area) and the
+# sampling map's terms of ``HullKernel.SliceMap``: node, far, anchor, axis, side, dc_du.
+K, SLIDE, HINGE, MODULE, ANCHOR, SLIDE_DOF = range(6)
 FRAC, WEIGHT = range(2)
 # Entries of the scalar table.
 OFFSET, U0, W_SIDE, REST, QUAD, LIN, FIXED, LAW = range(8)  # LAW: the 8 LawCoeffs from here
@@ -55,18 +56,15 @@ slice_law = law_from = None  # custom_model.compiled.volume's kernels, bound by 
 
 
 def _kernel(
-    ints, vals, scal, chain, bodies, links, slices, wrench, lengths, qpos, xpos, xmat, xanchor,
-    cvel, subtree_com, xipos, xfrc,
+    ints, vals, scal, chain, bodies, links, slices, wrench, lengths, qpos, qvel, xpos, xmat,
+    xanchor, cvel, subtree_com, xipos, xfrc,
 ):  # fmt: skip
     """One step's law (see the module docstring); returns (-1, rate [1/s]), or (s, |t x z|)
     when slice s stands vertically (nothing written to xfrc then). ``links`` (nb + 1,): the
     links' body ids, then the root body's (whose subtree CoM is the c-frame origin)."""
-    n_s = ints.shape[0]
-    nb = bodies.shape[0]
-    root = links[nb]
     n_mod, n_link = chain.shape[0], chain.shape[1] // 2
     fixed = scal[FIXED] > 0.0
-    e, u0, w = scal[OFFSET], scal[U0], scal[W_SIDE]
+    u0, w = scal[U0], scal[W_SIDE]
     for j in range(n_mod):
         acc = 0.0
         for i in range(n_link):
@@ -80,43 +78,78 @@ def _kernel(
             y = math.pi * (th * (0.5 / math.pi)) if th != 0.0 else math.pi * 1.0e-20
             acc += chord / (math.sin(y) / y)
         lengths[j] = scal[REST] + acc if fixed else acc
+    for s in range(ints.shape[0]):
+        _sample(s, ints, vals, scal, links, slices, lengths, qpos, qvel, xpos, xmat, xanchor,
+                cvel, subtree_com)  # fmt: skip
+    return _wrenches(ints, vals, scal, bodies, links, slices, wrench, xipos, xfrc)
+
+
+def _sample(
+    s, ints, vals, scal, links, slices, lengths, qpos, qvel, xpos, xmat, xanchor, cvel,
+    subtree_com,
+):  # fmt: skip
+    """Slice s of ``HullKernel.samples``: c, v (the sampling map's derivative), t, omega, ds,
+    f' and the map's terms (``SliceMap``) into ``slices``."""
+    nb = links.shape[0] - 1
+    root = links[nb]
+    e, u0, w = scal[OFFSET], scal[U0], scal[W_SIDE]
     c, v, t, om = slices[0], slices[1], slices[2], slices[3]
-    ds, fbs = slices[6, :, 0], slices[6, :, 1]
-    for s in range(n_s):
-        k = ints[s, K]
-        f = vals[s, FRAC]
-        u = u0 + qpos[ints[s, SLIDE]]
-        fb = f * (u + w) / (u + math.sqrt(u * u + (w - u) * f * (u + w)))
-        fbs[s] = fb
-        g = 1.0 - fb
-        b0, b1, b2 = g * g, 2.0 * fb * g, fb * fb
-        a = ints[s, ANCHOR]
-        b0_id, b1_id = links[k], links[k + 1]
-        m = xmat[b0_id]
-        ang = f * qpos[ints[s, HINGE]]
-        ca, sa = math.cos(ang), math.sin(ang)
-        for q in range(3):
-            centre = b0 * xpos[b0_id, q] + b1 * xanchor[a, q] + b2 * xpos[b1_id, q]
-            c[s, q] = centre + e * m[3 * q + 1]
-            t[s, q] = ca * m[3 * q + 2] - sa * m[3 * q]
-            om[s, q] = g * cvel[b0_id, q] + fb * cvel[b1_id, q]
-        r0 = c[s, 0] - subtree_com[root, 0]
-        r1 = c[s, 1] - subtree_com[root, 1]
-        r2 = c[s, 2] - subtree_com[root, 2]
-        w0, w1, w2 = om[s, 0], om[s, 1], om[s, 2]
-        v[s, 0] = g * cvel[b0_id, 3] + fb * cvel[b1_id, 3] + (w1 * r2 - w2 * r1)
-        v[s, 1] = g * cvel[b0_id, 4] + fb * cvel[b1_id, 4] + (w2 * r0 - w0 * r2)
-        v[s, 2] = g * cvel[b0_id, 5] + fb * cvel[b1_id, 5] + (w0 * r1 - w1 * r0)
-        ds[s] = vals[s, WEIGHT] * lengths[ints[s, MODULE]]
-    return _wrenches(ints, scal, bodies, links, slices, wrench, xipos, xfrc, nb)
+    node, far, anchor, axis, side, dcdu = (slices[7], slices[8], slices[9], slices[10],
+                                           slices[11], slices[12])  # fmt: skip
+    k = ints[s, K]
+    f = vals[s, FRAC]
+    u = u0 + qpos[ints[s, SLIDE]]
+    root_d = math.sqrt(u * u + (w - u) * f * (u + w))
+    den = u + root_d
+    fb = f * (u + w) / den
+    dfb = f * (den - (u + w) * (1.0 + u * (1.0 - f) / root_d)) / (den * den)
+    slices[6, s, 1] = fb
+    g = 1.0 - fb
+    b0, b1, b2 = g * g, 2.0 * fb * g, fb * fb
+    b0_id, b1_id = links[k], links[k + 1]
+    m = xmat[b0_id]
+    ang = f * qpos[ints[s, HINGE]]
+    ca, sa = math.cos(ang), math.sin(ang)
+    a = ints[s, ANCHOR]
+    udot = qvel[ints[s, SLIDE_DOF]]
+    for q in range(3):
+        node[s, q] = xpos[b0_id, q]
+        anchor[s, q] = xanchor[a, q]
+        far[s, q] = b1 * xanchor[a, q] + b2 * xpos[b1_id, q]
+        axis[s, q] = m[3 * q + 2]
+        side[s, q] = e * m[3 * q + 1]
+        c[s, q] = b0 * node[s, q] + far[s, q] + side[s, q]
+        t[s, q] = ca * m[3 * q + 2] - sa * m[3 * q]
+        om[s, q] = (1.0 - f) * cvel[b0_id, q] + f * cvel[b1_id, q]
+        dcdu[s, q] = (2.0 * g * (anchor[s, q] - node[s, q])
+                      + 2.0 * fb * (xpos[b1_id, q] - anchor[s, q])) * dfb  # fmt: skip
+    # v = b0 v_k(node) + (b1 + b2) v_(k+1) + w_(k+1) x (far - (b1 + b2) o) + w_k x e y + dc/du u'
+    b12 = b1 + b2
+    o0, o1, o2 = subtree_com[root, 0], subtree_com[root, 1], subtree_com[root, 2]
+    p0, p1, p2 = node[s, 0] - o0, node[s, 1] - o1, node[s, 2] - o2
+    q0, q1, q2 = far[s, 0] - b12 * o0, far[s, 1] - b12 * o1, far[s, 2] - b12 * o2
+    y0, y1, y2 = side[s, 0], side[s, 1], side[s, 2]
+    a0, a1, a2 = cvel[b0_id, 0], cvel[b0_id, 1], cvel[b0_id, 2]
+    c0, c1, c2 = cvel[b1_id, 0], cvel[b1_id, 1], cvel[b1_id, 2]
+    v[s, 0] = (b0 * (cvel[b0_id, 3] + a1 * p2 - a2 * p1) + b12 * cvel[b1_id, 3]
+               + c1 * q2 - c2 * q1 + a1 * y2 - a2 * y1 + dcdu[s, 0] * udot)  # fmt: skip
+    v[s, 1] = (b0 * (cvel[b0_id, 4] + a2 * p0 - a0 * p2) + b12 * cvel[b1_id, 4]
+               + c2 * q0 - c0 * q2 + a2 * y0 - a0 * y2 + dcdu[s, 1] * udot)  # fmt: skip
+    v[s, 2] = (b0 * (cvel[b0_id, 5] + a0 * p1 - a1 * p0) + b12 * cvel[b1_id, 5]
+               + c0 * q1 - c1 * q0 + a0 * y1 - a1 * y0 + dcdu[s, 2] * udot)  # fmt: skip
+    slices[6, s, 0] = vals[s, WEIGHT] * lengths[ints[s, MODULE]]
 
 
-def _wrenches(ints, scal, bodies, links, slices, wrench, xipos, xfrc, nb):  # noqa: ANN001
-    """The law on every slice, the blended body wrenches and the damping-rate bound."""
+def _wrenches(ints, vals, scal, bodies, links, slices, wrench, xipos, xfrc):  # noqa: ANN001
+    """The law on every slice, the body wrenches through the transpose of the sampling map
+    (``HullKernel.wrench``) and the damping-rate bound."""
+    nb = bodies.shape[0]
     law = law_from(scal, LAW)
     c, v, t, om = slices[0], slices[1], slices[2], slices[3]
     force, moment = slices[4], slices[5]
     ds, fbs = slices[6, :, 0], slices[6, :, 1]
+    node, far, anchor, axis, side, dcdu = (slices[7], slices[8], slices[9], slices[10],
+                                           slices[11], slices[12])  # fmt: skip
     wrench[:, :] = 0.0  # (nb, 7): force, moment about the world origin, carried slices
     wet = False
     vmax2 = 0.0
@@ -130,20 +163,34 @@ def _wrenches(ints, scal, bodies, links, slices, wrench, xipos, xfrc, nb):  # no
         vmax2 = max(vmax2, v[s, 0] * v[s, 0] + v[s, 1] * v[s, 1] + v[s, 2] * v[s, 2])
         ds_max = max(ds_max, ds[s])
         f0, f1, f2 = force[s, 0], force[s, 1], force[s, 2]
-        p0 = c[s, 1] * f2 - c[s, 2] * f1 + moment[s, 0]
-        p1 = c[s, 2] * f0 - c[s, 0] * f2 + moment[s, 1]
-        p2 = c[s, 0] * f1 - c[s, 1] * f0 + moment[s, 2]
+        gs = dcdu[s, 0] * f0 + dcdu[s, 1] * f1 + dcdu[s, 2] * f2  # the slide's share
+        g0, g1, g2 = gs * axis[s, 0], gs * axis[s, 1], gs * axis[s, 2]
+        h0 = anchor[s, 1] * g2 - anchor[s, 2] * g1
+        h1 = anchor[s, 2] * g0 - anchor[s, 0] * g2
+        h2 = anchor[s, 0] * g1 - anchor[s, 1] * g0
+        near = (1.0 - fbs[s]) * (1.0 - fbs[s])
+        turn = vals[s, FRAC]
         k = ints[s, K]
-        for side in range(2):
-            b = k + side
-            wt = fbs[s] if side else 1.0 - fbs[s]
-            wrench[b, 0] += wt * f0
-            wrench[b, 1] += wt * f1
-            wrench[b, 2] += wt * f2
-            wrench[b, 3] += wt * p0
-            wrench[b, 4] += wt * p1
-            wrench[b, 5] += wt * p2
-            wrench[b, 6] += wt
+        n0, n1, n2 = (
+            near * node[s, 0] + side[s, 0],
+            near * node[s, 1] + side[s, 1],
+            (near * node[s, 2] + side[s, 2]),
+        )
+        wrench[k, 0] += near * f0 - g0
+        wrench[k, 1] += near * f1 - g1
+        wrench[k, 2] += near * f2 - g2
+        wrench[k, 3] += n1 * f2 - n2 * f1 - h0 + (1.0 - turn) * moment[s, 0]
+        wrench[k, 4] += n2 * f0 - n0 * f2 - h1 + (1.0 - turn) * moment[s, 1]
+        wrench[k, 5] += n0 * f1 - n1 * f0 - h2 + (1.0 - turn) * moment[s, 2]
+        wrench[k, 6] += near
+        x0, x1, x2 = far[s, 0], far[s, 1], far[s, 2]
+        wrench[k + 1, 0] += (1.0 - near) * f0 + g0
+        wrench[k + 1, 1] += (1.0 - near) * f1 + g1
+        wrench[k + 1, 2] += (1.0 - near) * f2 + g2
+        wrench[k + 1, 3] += x1 * f2 - x2 * f1 + h0 + turn * moment[s, 0]
+        wrench[k + 1, 4] += x2 * f0 - x0 * f2 + h1 + turn * moment[s, 1]
+        wrench[k + 1, 5] += x0 * f1 - x1 * f0 + h2 + turn * moment[s, 2]
+        wrench[k + 1, 6] += 1.0 - near
     rate = 0.0
     lin_gain = (2.0 * scal[QUAD] * math.sqrt(vmax2) + scal[LIN]) * ds_max
     for b in range(nb):
@@ -188,7 +235,7 @@ def _refresh_cache(folder: Path = HERE) -> None:
 def _build() -> bool:
     """Import numba and the compiled law, compile (or load) the kernels once; False without
     numba."""
-    global slice_law, law_from, _wrenches, _kernel
+    global slice_law, law_from, _wrenches, _sample, _kernel
     if not _BUILT:
         try:
             from numba import njit
@@ -200,6 +247,7 @@ def _build() -> bool:
         _refresh_cache()
         slice_law, law_from = volume.slice_law, volume.law_from
         _wrenches = njit(cache=True)(_wrenches)
+        _sample = njit(cache=True)(_sample)
         _kernel = njit(cache=True)(_kernel)
         _BUILT.append(True)
     return _BUILT[0]
@@ -216,12 +264,13 @@ class CompiledHull:
         from custom_model.compiled.volume import law_coeffs
 
         n_s = hk.k.size
-        self.ints = np.zeros((n_s, 5), np.int64)
+        self.ints = np.zeros((n_s, 6), np.int64)
         self.ints[:, K] = hk.k
         self.ints[:, SLIDE] = hk.slide_qpos
         self.ints[:, HINGE] = hk.hinge_qpos
         self.ints[:, MODULE] = hk.module
         self.ints[:, ANCHOR] = hk.skin.hinge_ids[hk.k]
+        self.ints[:, SLIDE_DOF] = hk.slide_dof
         self.vals = np.ascontiguousarray(np.stack((hk.frac, hk.weight), axis=1), float)
         self.scal = np.array(
             [hk.offset, float(hk.u0), hk.w_side, hk.params.rest_length, hk.quad_gain,
@@ -240,7 +289,7 @@ class CompiledHull:
         )
         ids = np.asarray(hk.body_ids, np.int64)
         self.links = np.ascontiguousarray(np.append(ids, hk.root_body), np.int64)
-        self.slices = np.zeros((7, n_s, 3))
+        self.slices = np.zeros((13, n_s, 3))
         self.wrench = np.zeros((hk.nb, 7))
         self.lengths = np.zeros(hk.n)
         self.surface_z = hk.surface_z
@@ -255,8 +304,8 @@ class CompiledHull:
         self._data = data
         self._args = (
             self.ints, self.vals, self.scal, self.chain, self.bodies, self.links, self.slices,
-            self.wrench, self.lengths, data.qpos, data.xpos, data.xmat, data.xanchor, data.cvel,
-            data.subtree_com, data.xipos, data.xfrc_applied,
+            self.wrench, self.lengths, data.qpos, data.qvel, data.xpos, data.xmat, data.xanchor,
+            data.cvel, data.subtree_com, data.xipos, data.xfrc_applied,
         )  # fmt: skip
 
     def __call__(self, data: mujoco.MjData) -> float:
@@ -268,9 +317,11 @@ class CompiledHull:
             raise vertical_error(bad, rate)
         return rate
 
-    def forces(self, data: mujoco.MjData) -> tuple[WetSamples, VolumeForces, np.ndarray]:
-        """``HullKernel.forces``: the samples, the law's result and the (S, nb) blend weights
+    def forces(self, data: mujoco.MjData) -> tuple[WetSamples, VolumeForces, SliceMap]:
+        """``HullKernel.forces``: the samples, the law's result and the sampling map's terms
         at the state (``xfrc_applied`` is left alone)."""
+        from .volume import SliceMap  # here: volume imports this module on its first step
+
         if data is not self._data:
             self._bind(data)
         bad, rate = _kernel(*self._args[:-1], self.xfrc_scratch)
@@ -282,11 +333,11 @@ class CompiledHull:
         samples = WetSamples(c, sl[1].copy(), sl[2].copy(), sl[3].copy(), sl[6, :, 0].copy())
         out = VolumeForces(sl[4].copy(), sl[5].copy(), area > 0.0, area, self.surface_z - c[:, 2])
         fb = sl[6, :, 1]
-        blend = np.zeros((fb.size, self.nb))
-        rows = np.arange(fb.size)
-        blend[rows, self.ints[:, K]] = 1.0 - fb
-        blend[rows, self.ints[:, K] + 1] = fb
-        return samples, out, blend
+        smap = SliceMap(
+            (1.0 - fb) ** 2, sl[7].copy(), sl[8].copy(), sl[9].copy(), sl[10].copy(),
+            sl[11].copy(), sl[12].copy(), self.vals[:, FRAC].copy(),
+        )  # fmt: skip
+        return samples, out, smap
 
 
 def vertical_error(index: int, norm: float) -> KinematicsError:

@@ -10,6 +10,7 @@ from compare.convergence import convergence_study
 from compare.report import run_reference
 from custom_model import scenarios
 from custom_model.gaits import GAIT1
+from softsnake_mj.options import MjcfOptions
 
 
 @pytest.fixture(scope="module")
@@ -20,12 +21,15 @@ def short_gait():
 
 
 def test_bend_error_falls_with_order_two(short_gait) -> None:
-    """With equality coupling the N links of a module inscribe its arc; the bend read from the
-    chain differs from the arc's by the polygon's chord error, O((phi / N)^2): doubling N must
-    divide the bend error by ~4 (order 2; 1.5..2.7 allows the dynamic part of the error)."""
+    """With equality coupling and spatial actuator tendons the N links of a module inscribe
+    its arc; the bend read from the chain differs from the arc's by the polygon's chord error,
+    O((phi / N)^2): doubling N must divide the bend error by ~4 (order 2; 1.5..2.7 allows the
+    dynamic part of the error). (Fixed actuators, the default, have no chord error: their
+    bend is the reference's l = L + r phi exactly, test_fixed.py.)"""
     scenario, ref = short_gait
+    spatial = MjcfOptions(actuation="spatial", integrator="implicitfast")
     study = convergence_study(
-        scenario, ref, links=(4, 8), waters=("points",), couplings=("equality",)
+        scenario, ref, links=(4, 8), waters=("points",), couplings=("equality",), base=spatial
     )
     order = study.observed_order("points", "equality", "bend_rms")
     assert 1.5 < order < 2.7, study.rows

@@ -18,6 +18,7 @@ from gaitsearch.report import build_report
 from gaitsearch.rows import COLUMNS, SweepRow
 from gaitsearch.sweep import run_sweep
 from softsnake_cli.main import main
+from softsnake_mj.options import MjcfOptions
 
 FAST = 4.0  # rad/s: a 1.6 s period keeps the MuJoCo runs of the bookkeeping tests short
 NATIVE = SweepConfig(backend="mujoco", periods=2)
@@ -109,9 +110,14 @@ def test_batched_native_rollout_reproduces_simulate(omega):
     traj = softsnake_mj.simulate(NATIVE.scenario(p), NATIVE.mj_options)
     i0 = window_start(traj.t, 2 * p.period)
     ref = measure(traj.t[i0:], traj.com[i0:], traj.water_force[i0:], p.period, 0.45)
-    assert row.ok and row.speed == traj.swimming_speed(p.period)
+    # the refined start is a rollout call of its own, which cannot carry the contact solver's
+    # warmstart over: states equal to round-off (measured 1e-13 relative)
+    assert row.ok and row.speed == pytest.approx(traj.swimming_speed(p.period), rel=1e-12)
     for k, v in dataclasses.asdict(ref).items():
-        assert getattr(row, k) == pytest.approx(v, rel=1e-12, abs=1e-15), k
+        # a sample's contact forces are re-solved from another warmstart (the CG solver's
+        # convergence: measured 5e-7 relative); everything else is the state's
+        rel = 1e-5 if k.startswith("water_force") else 1e-12
+        assert getattr(row, k) == pytest.approx(v, rel=rel, abs=1e-15), k
     assert row.water_force_z == pytest.approx(0.3 * 9.81, rel=2e-3)  # it floats: the weight
 
 
@@ -206,17 +212,22 @@ def test_dask_cluster_gives_the_rows_of_the_local_run(uninterrupted):
     assert on_dask.n_run == 2 and on_dask.rows == result.rows[1:]
 
 
-def test_warp_executor_gives_the_rows_of_the_local_run_within_float32(uninterrupted):
+def test_warp_executor_gives_the_rows_of_the_local_run_within_float32():
     """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (issue 15's
     bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""
     from softsnake_mj.warp import available
 
     if not available():
         pytest.skip("MuJoCo Warp is not installed (pip install 'softsnake[warp]')")
-    _, result = uninterrupted
-    on_warp = run_sweep(GRID[1:], NATIVE, executor="warp", progress=False)
+    # Warp steps without the start's refinement (softsnake_mj.warp.run_batch): the local run
+    # it is compared with skips it too
+    unrefined = dataclasses.replace(
+        NATIVE, mj_options=MjcfOptions(water="native", transient_substeps=1)
+    )
+    local = run_sweep(GRID[1:], unrefined, workers=2, progress=False)
+    on_warp = run_sweep(GRID[1:], unrefined, executor="warp", progress=False)
     assert on_warp.n_run == 2
-    for row, ref in zip(on_warp.rows, result.rows[1:], strict=True):
+    for row, ref in zip(on_warp.rows, local.rows, strict=True):
         assert row.status == ref.status == "ok" and row.key == ref.key
         assert row.speed == pytest.approx(ref.speed, rel=5e-3)
 

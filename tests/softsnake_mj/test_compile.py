@@ -46,13 +46,18 @@ def _numeric_fields(model: mujoco.MjModel) -> dict[str, np.ndarray]:
 @pytest.mark.parametrize("water", ["points", "native"])
 def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
     """The committed MJCF of before the split (one file, no default classes, the scene inside
-    the robot; kept gzipped in tests/softsnake_mj/data) and today's build of the defaults
+    the robot; kept gzipped in tests/softsnake_mj/data) and today's build of its options
     compile to the same model, every numeric field bit for bit; compile_model is that model
     with the added mass stripped and autoreset disabled, nothing else."""
     old_text = gzip.decompress((DATA / f"soft_snake_{water}_v1.xml.gz").read_bytes()).decode()
     old = mujoco.MjModel.from_xml_string(old_text)
-    # the numpy law path: the compiled one only adds its plugin instance to the same model
-    p, w, o = SnakeParams(), WaterParams(), MjcfOptions(water=water, law_path="numpy")
+    # the numpy law path: the compiled one only adds its plugin instance to the same model;
+    # the defaults of before the split (issue 12 changed them), at the file's own step
+    # (derive_timestep now also bounds the explicit support damping's rate)
+    before = dict(links_per_module=5, actuation="spatial", integrator="implicitfast")
+    before.update(root="tail", transient_substeps=1, timestep=float(old.opt.timestep))
+    p, w = SnakeParams(), WaterParams()
+    o = MjcfOptions(water=water, law_path="numpy", **before)
     new = mujoco.MjModel.from_xml_string(build_mjcf(p, w, o))
     a, b = _numeric_fields(old), _numeric_fields(new)
     assert a.keys() == b.keys()
@@ -73,7 +78,8 @@ def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
 def test_classes_carry_the_shared_attributes() -> None:
     """The 310 skin sites, the capsules, joints, tendons and actuators name a class and carry
     only what differs between them (name and position)."""
-    root = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), MjcfOptions(water="native")))
+    options = MjcfOptions(water="native", actuation="spatial", root="tail")  # spatial tendons
+    root = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), options))
     skin = [s for s in root.iter("site") if s.get("name", "").startswith("skin")]
     assert len(skin) == WaterParams().n_points(SnakeParams().n_modules)
     assert all(set(s.attrib) == {"name", "class", "pos"} for s in skin)

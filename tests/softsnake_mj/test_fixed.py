@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 from custom_model import GAIT1, Gait, Scenario, SnakeParams, WaterParams
-from custom_model.errors import SimulationError
 from custom_model.scenarios import gait1
 from softsnake_mj import MjcfOptions, compile_model, simulate
 from softsnake_mj.model import (
@@ -21,7 +20,7 @@ from softsnake_mj.model import (
 )
 from softsnake_mj.water.skin import SkinKernel
 
-FIXED = dict(actuation="fixed", integrator="Euler", timestep=1 / 240)
+FIXED = dict(links_per_module=5, actuation="fixed", integrator="Euler", timestep=1 / 240)
 
 
 def test_fixed_tendon_lengths_are_the_reference_extensions() -> None:
@@ -76,7 +75,18 @@ def free_drift(options: MjcfOptions, ramp_time: float = 0.0, duration: float = 3
     return float(np.linalg.norm(tr.com[-1] - tr.com[0]))
 
 
-@pytest.mark.parametrize("extra", [{}, FIXED], ids=["default", "fixed"])
+# The mechanism before issue 12 (spatial tendons, implicitfast, tail root, no refined start):
+# where the free-space drift was measured (131 mm in 10 s at 1/240 s, 33 mm at 1/960 s).
+BEFORE = dict(
+    links_per_module=5,
+    actuation="spatial",
+    integrator="implicitfast",
+    root="tail",
+    transient_substeps=1,
+)
+
+
+@pytest.mark.parametrize("extra", [BEFORE, {**BEFORE, **FIXED}], ids=["spatial", "fixed"])
 def test_free_space_drift_falls_with_the_step(extra) -> None:
     """The drift is first order in h (measured: 131 mm in 10 s at 1/240 s, 33 mm at 1/960 s):
     halving the step must at least roughly halve it."""
@@ -90,8 +100,10 @@ def test_free_space_drift_falls_with_the_step(extra) -> None:
 def test_transient_refinement_cuts_the_stepped_on_drift() -> None:
     """The stepped-on drift builds up in the first ~0.25 s of violent joint rates: 16
     substeps there cut it (measured 131 -> 8 mm over 10 s)."""
-    plain = free_drift(MjcfOptions(water="none", timestep=1 / 240))
-    refined = free_drift(MjcfOptions(water="none", timestep=1 / 240, transient_substeps=16))
+    plain = free_drift(MjcfOptions(**{**BEFORE, "timestep": 1 / 240}, water="none"))
+    refined = free_drift(
+        MjcfOptions(**{**BEFORE, "timestep": 1 / 240, "transient_substeps": 16}, water="none")
+    )
     assert refined < 0.15 * plain
 
 
@@ -109,7 +121,7 @@ def test_middle_root_gives_the_same_chain(actuation) -> None:
     qd = rng.normal(scale=0.2, size=p.n_dof)
     out = {}
     for root in ("tail", "middle"):
-        o = MjcfOptions(actuation=actuation, root=root)
+        o = MjcfOptions(links_per_module=5, actuation=actuation, root=root)
         model = compile_model(p, w, o)
         data = mujoco.MjData(model)
         data.qpos[:] = qpos_from_reference(q, p, 5, actuation, root)
@@ -128,11 +140,13 @@ def test_middle_root_gives_the_same_chain(actuation) -> None:
     np.testing.assert_allclose(vm, vt, atol=1e-8)
 
 
-def test_free_space_drift_targets_of_the_fast_options() -> None:
-    """Issue 12's free-space targets over 10 s (the reference moves 0.02 mm): at most 2 mm
-    with gait 1 faded in over 2 s, at most 20 mm stepped on (measured 1.0 and 8.8 mm with
-    the middle root and the refined start; 17 and 131 mm with neither)."""
-    options = MjcfOptions.fast(water="none")
+@pytest.mark.parametrize("preset", [None, "fast"])
+def test_free_space_drift_targets(preset) -> None:
+    """Issue 12's free-space targets over 10 s at the default options and the fast preset
+    (the reference moves 0.02 mm): at most 2 mm with gait 1 faded in over 2 s, at most 20 mm
+    stepped on (measured at the defaults 0.5 and 4.0 mm; fast 1.0 and 8.8 mm; 17 and 131 mm
+    with the mechanism before issue 12)."""
+    options = MjcfOptions.fast(water="none") if preset else MjcfOptions(water="none")
     assert free_drift(options, ramp_time=2.0, duration=10.0) <= 2e-3
     assert free_drift(options, ramp_time=0.0, duration=10.0) <= 20e-3
 
@@ -167,25 +181,12 @@ def test_no_square_wave_diverges_on_the_fast_options(freq) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("freq", [0.5, 2.0])
-def test_slow_square_waves_inside_the_range_do_not_diverge(freq) -> None:
-    """Property (default options): 0 / 3 bar antagonistic square waves run 4 s."""
+@pytest.mark.parametrize("freq", [0.5, 2.0, 5.0, 10.0, 15.0])
+def test_square_waves_inside_the_range_do_not_diverge(freq) -> None:
+    """Property (default options, tau = 0): 0 / 3 bar antagonistic square waves at 0.5-15 Hz
+    run 4 s. Before issue 12's defaults (tail root, spatial tendons) 5-15 Hz drove the tail
+    link's angular rate past MAX_SPEED (100 rad/s), even without water."""
     run_pressures(square_wave(freq))
-
-
-@pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    raises=SimulationError,
-    reason="issue 12, open: on the default options (tail root) 0/3 bar square waves at 5-15 Hz "
-    "drive the tail link's angular rate past MAX_SPEED (100 rad/s), even without water; which "
-    "of them trips is sensitive to round-off (numpy path: 5 and 10 Hz, plugin: 15 Hz). "
-    "MjcfOptions.fast() (middle root) runs them all",
-)
-def test_fast_square_waves_do_not_diverge() -> None:
-    """Property (default options), known to fail today: see the xfail reason."""
-    for freq in (5.0, 10.0, 15.0):
-        run_pressures(square_wave(freq))
 
 
 @pytest.mark.slow

@@ -91,9 +91,9 @@ def test_coordinate_maps(links: int) -> None:
     sum_j delta_j (length from module j to the head) (an upper bound: measured 4-30 times
     below it, the tilts of consecutive steps partly cancel)."""
     p = SnakeParams()
-    model = mujoco.MjModel.from_xml_string(
-        build_mjcf(p, WaterParams(), MjcfOptions(links_per_module=links, water="none"))
-    )
+    layout = ("spatial", "tail")  # the spatial tendons' chord map, bodies in chain order
+    options = MjcfOptions(links_per_module=links, water="none", actuation="spatial", root="tail")
+    model = mujoco.MjModel.from_xml_string(build_mjcf(p, WaterParams(), options))
     data = mujoco.MjData(model)
     rng = np.random.default_rng(links)
     kin = SnakeKinematics(p, np.arange(p.n_modules * links + 1) / links)
@@ -104,9 +104,10 @@ def test_coordinate_maps(links: int) -> None:
         q[0:3] = rng.normal(size=3) * 0.1
         q[3:6] = rng.normal(size=3) * 0.3
         q[6:] = rng.uniform(0.0, p.free_extension, p.n_actuators)
-        data.qpos[:] = qpos_from_reference(q, p, links)
+        data.qpos[:] = qpos_from_reference(q, p, links, *layout)
         mujoco.mj_kinematics(model, data)
-        np.testing.assert_allclose(reference_from_qpos(data.qpos, p, links), q, atol=1e-12)
+        back = reference_from_qpos(data.qpos, p, links, *layout)
+        np.testing.assert_allclose(back, q, atol=1e-12)
         ref = kin.evaluate(q)
         np.testing.assert_allclose(data.xmat[1:].reshape(-1, 3, 3), ref.R, atol=1e-12)
         theta, slide = data.qpos[8::2][::links], data.qpos[7::2][::links]
@@ -162,23 +163,60 @@ def test_committed_models_are_current_and_load(water: str) -> None:
     physics.step()
 
 
-def test_timestep_derivation() -> None:
-    """The derived step is half the linear stability limit rounded down to a divisor of
-    1/30 s. The limit is set by the water heave mode (semi-implicit Euler with explicit
-    k_w, c_w on the 62 floating points: dt <= (sqrt(c^2 + 4 w^2) - c) / w^2 with
-    w^2 = 62 k_w / M, c = 62 c_w / M, = 7.1 ms) and nothing else: with the tendon damping
-    implicit, the tendon modes are stable for any dt < 2 eta / K = 95 ms."""
+@pytest.mark.parametrize("links", [5, 10])
+def test_timestep_derivation(links: int) -> None:
+    """The derived step is the smaller of half the linear stability limit and
+    MAX_DAMPING_STEP over the support damping's rate, rounded down to a divisor of 1/30 s.
+    With the tendons implicit (implicitfast) the limit is the water heave mode (semi-implicit
+    Euler with explicit k_w, c_w on the 62 floating points: dt <= (sqrt(c^2 + 4 w^2) - c) / w^2
+    with w^2 = 62 k_w / M, c = 62 c_w / M, = 7.1 ms) and nothing else; under Euler (the
+    default) the coupling springs are explicit and may limit it sooner. The rate
+    max_b c_w n_b / m_b grows with the links (lighter links, as many keel points per unit
+    length): it is what the compiled plugin reports with the keel rows wet."""
     from softsnake_mj.model import derive_timestep, stability_limit
+    from softsnake_mj.model.coordinates import floating_qpos
+    from softsnake_mj.model.timestep import support_damping_rate
+    from softsnake_mj.simulate import SnakeModel
+    from softsnake_mj.water.step import MAX_DAMPING_STEP
 
-    p, w, o = SnakeParams(), WaterParams(), MjcfOptions()
+    p, w, o = SnakeParams(), WaterParams(), MjcfOptions(links_per_module=links)
     model = probe_model(p, w, o, 1e-3)
     limit = stability_limit(model, p, w, o)
     w2 = 62 * w.support_stiffness / p.total_mass
     c = 62 * w.support_damping / p.total_mass
     heave = (np.sqrt(c * c + 4 * w2) - c) / w2
-    assert 0.85 * heave < limit <= heave * (1 + 1e-6)
+    assert limit <= heave * (1 + 1e-6)  # Euler's explicit coupling springs may limit sooner
+    before = MjcfOptions(links_per_module=links, actuation="spatial", integrator="implicitfast")
+    limit_before = stability_limit(probe_model(p, w, before, 1e-3), p, w, before)
+    assert 0.85 * heave < limit_before <= heave * (1 + 1e-6)  # implicit tendons: the heave
+    rate = support_damping_rate(model, p, w, links)
+    snake = SnakeModel.build(Scenario("float", p, w, GAIT1, 0.1), o)
+    snake.data.qpos[:] = floating_qpos(p, w, links)  # the keel rows just under the surface
+    mujoco.mj_forward(snake.model, snake.data)
+    assert snake.data.plugin_state[0] == pytest.approx(rate, rel=1e-12)
+    bound = min(0.5 * limit, MAX_DAMPING_STEP / rate)
     dt = derive_timestep(p, w, o)
-    assert dt <= 0.5 * limit and dt > 0.5 * limit * 0.9
+    assert dt <= bound and dt > bound * 0.9
     assert abs(1 / (30 * dt) - round(1 / (30 * dt))) < 1e-9
-    dry = stability_limit(model, p, dataclasses.replace(w, model="none"), o)
+    dry_water = dataclasses.replace(w, model="none")
+    dry = stability_limit(probe_model(p, dry_water, before, 1e-3), p, dry_water, before)
     assert dry == pytest.approx(0.05)  # the bisection's upper end: no limit without water
+
+
+@pytest.mark.parametrize("root", ["tail", "middle"])
+def test_compiled_skin_points_equal_the_numpy_oracle(root: str) -> None:
+    """SkinKernel.points (numba) and points_numpy give the same positions and velocities at a
+    bent, moving state (the same arithmetic up to summation order: 1e-15 m, 1e-14 m/s)."""
+    from softsnake_mj.simulate import SnakeModel
+
+    sc = Scenario("gait1", SnakeParams(), WaterParams(), GAIT1, 1.0)
+    snake = SnakeModel.build(sc, MjcfOptions(root=root))
+    m, d = snake.model, snake.data
+    for i in range(200):
+        d.ctrl[:] = snake.controls(np.array([i * m.opt.timestep]))[0]
+        mujoco.mj_step(m, d)
+    mujoco.mj_forward(m, d)
+    (x, v), (x0, v0) = snake.kernel.points(d), snake.kernel.points_numpy(d)
+    assert np.abs(v0).max() > 1e-3  # the state moves
+    np.testing.assert_allclose(x, x0, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(v, v0, rtol=0, atol=1e-14)

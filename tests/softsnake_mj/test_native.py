@@ -18,7 +18,12 @@ DEFAULT = native_coefficients(WaterParams())
 
 
 def _fall(coef: NativeCoefficients | None, seconds: float = 0.2):
-    return simulate(scenarios.drop(duration=seconds), MjcfOptions(water="native", native=coef))
+    """The drop's fall at one step size and with the drag implicit (implicitfast), the scheme
+    whose O(dt) bound the fall tests use (test_physics.test_free_fall_before_contact)."""
+    options = MjcfOptions(
+        water="native", native=coef, integrator="implicitfast", transient_substeps=1
+    )
+    return simulate(scenarios.drop(duration=seconds), options)
 
 
 @pytest.mark.parametrize(

@@ -16,6 +16,7 @@ from softsnake_mj.water import plugin
 from softsnake_mj.water.step import MAX_DAMPING_STEP
 
 STEP = 1 / 360  # s: where the floating snake's explicit damping stays below MAX_DAMPING_STEP
+LINKS = 5  # floating at STEP, the 5-link chain needs no split (10 links: rate x STEP > 0.9)
 
 pytestmark = pytest.mark.skipif(not plugin.available(), reason="no C compiler for the plugin")
 
@@ -36,8 +37,8 @@ def test_plugin_forces_equal_the_numpy_law() -> None:
     qfrc_passive exactly the numpy kernel's forces: the same law, the same operations in
     double precision, so only summation order differs (~1e-15 relative)."""
     sc = gait1(duration=1.0)
-    a = SnakeModel.build(sc, MjcfOptions(timestep=STEP, law_path="numpy"))
-    b = SnakeModel.build(sc, MjcfOptions(timestep=STEP, law_path="plugin"))
+    a = SnakeModel.build(sc, MjcfOptions(links_per_module=LINKS, timestep=STEP, law_path="numpy"))
+    b = SnakeModel.build(sc, MjcfOptions(links_per_module=LINKS, timestep=STEP, law_path="plugin"))
     assert a.model.nplugin == 0 and b.model.nplugin == 1
     rng = np.random.default_rng(1)
     checked = 0
@@ -66,8 +67,8 @@ def test_plugin_damping_is_step_aware() -> None:
     support damping to MAX_DAMPING_STEP / (h rate): its force differs from the unscaled law
     only in the damping's direction, and less so."""
     sc = drop(duration=1.0)
-    a = SnakeModel.build(sc, MjcfOptions(timestep=STEP, law_path="numpy"))
-    b = SnakeModel.build(sc, MjcfOptions(timestep=STEP, law_path="plugin"))
+    a = SnakeModel.build(sc, MjcfOptions(links_per_module=LINKS, timestep=STEP, law_path="numpy"))
+    b = SnakeModel.build(sc, MjcfOptions(links_per_module=LINKS, timestep=STEP, law_path="plugin"))
     for s in (a, b):
         s.reset()
         s.data.qpos[2] = -0.004  # submerged well beyond the floating depth

@@ -16,6 +16,7 @@ import softsnake_mj
 from custom_model import WaterParams, scenarios, simulate
 from softsnake_mj import MjcfOptions, render, suite
 from softsnake_mj.model import chain_geometry
+from softsnake_mj.pose import pose_actuation
 from softsnake_mj.suite.scene import TOP_OFFSET, scene_xml
 from softsnake_mj.water.skin import SkinKernel
 
@@ -60,7 +61,7 @@ def _posed_skin(traj, links: int) -> tuple[np.ndarray, np.ndarray]:
     kernel = SkinKernel(m, chain_geometry(params, water, links), water)
     skin_err, backbone_err = [], []
     for i in range(len(traj)):
-        d.qpos[:] = render.trajectory_qpos(traj, i, params, water, links)
+        d.qpos[:] = render.trajectory_qpos(traj, i, params, water, links, pose_actuation(traj))
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)
         pts, _ = kernel.points(d)
@@ -85,15 +86,19 @@ def test_posing_a_reference_trajectory_matches_its_skin(reference):
 
 
 def test_posing_a_mujoco_trajectory_reproduces_its_skin(mujoco_traj):
-    """Posed with its own links (equal joints per module), a MuJoCo trajectory differs from
-    its chain only where the coupling tendons let a module's joints differ. The gait starts
-    with a pressure step, whose transient makes them uneven for a few of the coupling's
-    relaxation times eta / K = 47 ms (measured 0.48 mm at t = 1/30 s, 0.13 mm at 0.1 s);
-    then only the static unevenness f / (COUPLING_FACTOR 2 K) remains (measured 12 um)."""
-    skin, bb = _posed_skin(mujoco_traj, 5)
+    """Posed with its own links and coordinate map (equal joints per module), a MuJoCo
+    trajectory differs from its chain only where the coupling tendons let a module's joints
+    differ. The gait starts with a pressure step that makes them uneven (at the default 10
+    links with fixed actuators, measured 4.9 mm at t = 1/30 s); the coupling's zigzag mode
+    then decays (the joints' damping; measured e-fold ~0.5 s: 0.39 mm at 0.5 s, 0.14 mm at
+    1 s, 0.05 mm at 1.5 s), steadily."""
+    skin, bb = _posed_skin(mujoco_traj, mujoco_traj.metadata["solver"]["links_per_module"])
+    t = mujoco_traj.t
     assert skin[0] < 1e-9  # the straight start is exact
-    assert skin.max() < 6e-4 and bb.max() < 6e-4
-    assert skin[mujoco_traj.t >= 0.5].max() < 3e-5
+    assert skin.max() < 6e-3 and bb.max() < 6e-3
+    late = skin[t >= 0.1]
+    assert np.all(np.diff(late) < 0)  # decays, never rebuilt
+    assert skin[t >= 1.0][0] < skin[t >= 0.5][0] / 2 and skin[-1] < 1e-4
 
 
 def test_a_short_video_has_fps_times_duration_frames_that_show_the_snake(reference, tmp_path):

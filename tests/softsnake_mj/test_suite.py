@@ -66,7 +66,8 @@ def test_all_tasks_load_with_the_documented_specs():
         keys += ["com_velocity", "mean_velocity"]
         keys += ["to_target"] if task == "swim_to_target" else []
         assert list(obs) == keys
-        assert obs["joint_positions"].shape == (30,)  # 3 modules x 5 links x (slide, hinge)
+        n_joints = 3 * MjcfOptions().links_per_module  # 3 modules x links, (slide, hinge) each
+        assert obs["joint_positions"].shape == (2 * n_joints,)
         # The tasks' pressure lag (SPEC 4c): one actuator state per actuator.
         assert env.task.params.pressure_time_constant == 0.2
         assert env.physics.model.na == 6
@@ -342,7 +343,8 @@ def test_fast_options_start_at_the_same_reference_pose(task):
     and tail, heading and the joint observations to 1e-9 (the start is straight, where both
     actuations map Q to the same joints; only the root's frames are reached otherwise)."""
     fast = MjcfOptions.fast()
-    envs = [_load(task), _load(task, mjcf_options=fast)]
+    # The same links on both (MjcfOptions() now has 10, fast() 5): the joint layouts compare.
+    envs = [_load(task, links_per_module=fast.links_per_module), _load(task, mjcf_options=fast)]
     o = envs[1].physics.config.options
     assert (o.actuation, o.root, o.integrator, o.water) == ("fixed", "middle", "Euler", "points")
     assert envs[0].physics.config.options.law_path == "plugin"  # the suite's default path

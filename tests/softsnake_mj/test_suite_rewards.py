@@ -1,6 +1,7 @@
 """The tasks reward swimming, not exploiting: a seeded random policy earns under 10 % of the
-maximum return (one reward per step), the fast serpentine wave most of it, and the rate factor
-takes a jerky command's reward away. Full default episodes (30 s, 900 control steps)."""
+maximum return (one reward per step) on every water, each water's fastest serpentine wave (its
+target speed's) most of it, and the rate factor takes a jerky command's reward away. Full
+default episodes (30 s, 900 control steps)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ import pytest
 
 from custom_model.conventions import wave_pressures
 from softsnake_mj import suite
-from softsnake_mj.suite.soft_snake import rate_factor
+from softsnake_mj.suite.soft_snake import TARGET_GAITS, TARGET_SPEEDS, rate_factor
 
 pytestmark = pytest.mark.slow
 
@@ -31,32 +32,40 @@ def _random(seed: int):
     return lambda env: rng.uniform(-1.0, 1.0, 6)
 
 
-def _wave(omega: float):
+def _wave(omega: float, delta: float = math.pi / 8):
+    """SPEC 5's serpentine wave (1.5 +- 1.5 bar) at omega [rad/s], phase lag delta [rad]."""
+
     def policy(env):
         t = np.array([env.physics.time()])
-        p = wave_pressures(t, 3, 1.5, 1.5, omega, math.pi / 8, 0.0)[0]
+        p = wave_pressures(t, 3, 1.5, 1.5, omega, delta, 0.0)[0]
         return env.task.action_from_pressures(p)
 
     return policy
 
 
-@pytest.mark.parametrize("water", ["points", "native"])
+@pytest.mark.parametrize("water", ["points", "native", "volume"])
 @pytest.mark.parametrize("task", ["swim", "swim_to_target"])
 def test_random_policy_earns_under_ten_percent(task, water):
-    """Measured (docs/suite.md): 4.6-7.8 % on "points" swim over seeds 0-3, under 1 % on
-    "native"; the bound is the issue's."""
+    """Measured (docs/suite.md, seeds 0-19, volume 0-15): mean 3.0 % (max 6.0 %) on "points"
+    and "native" swim, 4.0 % (max 8.8 %) on swim_to_target; "volume" 1.1 % (max 3.7 %) and
+    0.6 %. The bound is the issue's."""
     env = suite.load("soft_snake", task, task_kwargs={"random": 1, "water": water})
     assert _fraction(env, _random(1)) < 0.10
 
 
-def test_good_gaits_earn_what_random_actions_cannot():
-    """The target speed is the fast wave's (omega = 2 rad/s, ~8 mm/s with the lag): it earns
-    most of the maximum; gait 1 (omega = 0.5 rad/s, ~2 mm/s) a fraction of it, still more than
-    random actions."""
-    env = suite.load("soft_snake", "swim", task_kwargs={"random": 0, "heading_range": 0.0})
-    fast, gait1 = _fraction(env, _wave(2.0)), _fraction(env, _wave(0.5))
+@pytest.mark.parametrize("water", ["points", "volume"])
+def test_good_gaits_earn_what_random_actions_cannot(water):
+    """Each water's target speed is its fastest wave's (TARGET_GAITS: "points" omega = 2 rad/s,
+    delta = pi/8, 5.6 mm/s; "volume" omega = 5 rad/s, delta = pi/2, 168 mm/s): that wave earns
+    most of the maximum; gait 1 (omega = 0.5 rad/s, delta = pi/8) a fraction of it, still more
+    than random actions."""
+    env = suite.load(
+        "soft_snake", "swim", task_kwargs={"random": 0, "heading_range": 0.0, "water": water}
+    )
+    assert env.task.target_speed == TARGET_SPEEDS[water]
+    fast, gait1 = _fraction(env, _wave(*TARGET_GAITS[water])), _fraction(env, _wave(0.5))
     rand = _fraction(env, _random(0))
-    assert fast > 0.5
+    assert fast > 0.7
     assert rand < gait1 < fast
 
 

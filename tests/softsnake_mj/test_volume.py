@@ -8,6 +8,7 @@ errors are in docs/volume.md ("MuJoCo").
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import mujoco
@@ -333,7 +334,8 @@ def test_the_hull_kernel_follows_the_root(actuation):
     (sa, fa, ba), (sb, fb, bb) = tail.kernel.forces(tail.data), middle.kernel.forces(middle.data)
     assert fa.submerged.any() and not fa.submerged.all()
     pairs = [(getattr(sa, f), getattr(sb, f)) for f in ("x", "v", "tangent", "omega", "length")]
-    pairs += [(fa.force, fb.force), (fa.moment, fb.moment), (ba, bb)]
+    pairs += [(fa.force, fb.force), (fa.moment, fb.moment)]
+    pairs += [(getattr(ba, f.name), getattr(bb, f.name)) for f in dataclasses.fields(bb)]
     for a, b in pairs:
         np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * np.abs(a).max())
     rates = [k.kernel.step_forces(k.data) for k in (tail, middle)]

@@ -5,6 +5,7 @@ error for a vertical slice, and whole runs that step the same trajectory."""
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
 from pathlib import Path
@@ -70,7 +71,7 @@ def rel_err(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def compare_forces(fast, slow) -> None:
-    """HullKernel.forces (samples, law result, blend) of both paths, to 1e-12."""
+    """HullKernel.forces (samples, law result, sampling map) of both paths, to 1e-12."""
     (sa, fa, ba), (sb, fb, bb) = fast, slow
     for name in ("x", "v", "tangent", "omega", "length"):
         assert rel_err(getattr(sa, name), getattr(sb, name)) < TOL, name
@@ -78,7 +79,8 @@ def compare_forces(fast, slow) -> None:
         b = getattr(fb, name)
         assert np.abs(getattr(fa, name) - b).max() <= TOL * max(np.abs(b).max(), 1e-30), name
     np.testing.assert_array_equal(fa.submerged, fb.submerged)
-    assert rel_err(ba, bb) < TOL
+    for field in dataclasses.fields(bb):
+        assert rel_err(getattr(ba, field.name), getattr(bb, field.name)) < TOL, field.name
 
 
 @pytest.mark.parametrize(

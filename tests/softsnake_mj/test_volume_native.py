@@ -54,9 +54,10 @@ def box_of(model: mujoco.MjModel, body: int) -> np.ndarray:
 
 def test_native_model_carries_the_derived_support_and_drag_boxes():
     coef = volume_native_coefficients(PARAMS, WATER)
-    xml = build_mjcf(PARAMS, WATER, NATIVE)
+    options = MjcfOptions(water="native", links_per_module=5, root="tail")  # bodies in order
+    xml = build_mjcf(PARAMS, WATER, options)
     assert "hull0_c" in xml and "support0_" not in xml
-    model = compile_model(PARAMS, WATER, NATIVE)
+    model = compile_model(PARAMS, WATER, options)
     nb = 3 * 5 + 1
     names = [model.body(i).name for i in range(model.nbody)]
     assert names[1 : nb + 1] == [f"link{k}" for k in range(nb)]  # the links keep ids 1 .. nb

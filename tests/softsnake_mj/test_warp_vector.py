@@ -13,7 +13,9 @@ import numpy as np
 import pytest
 
 from custom_model.conventions import wave_pressures
+from softsnake_mj import MjcfOptions
 from softsnake_mj import warp as mjwarp
+from softsnake_mj.suite.soft_snake import TARGET_SPEEDS
 
 pytestmark = pytest.mark.skipif(
     not mjwarp.available(), reason="the optional 'warp' extra (mujoco-warp, warp-lang) is missing"
@@ -76,9 +78,11 @@ def test_spaces_shapes_and_registration(env):
         device="cpu",
     )
     assert isinstance(vec.unwrapped, mjwarp.SwimVectorEnv)
-    assert vec.single_observation_space.shape == (30 + 30 + 6 + 2 + 3 + 1,)
+    n_joints = 2 * 3 * MjcfOptions().links_per_module  # slides and hinges, 3 modules
+    size = n_joints + n_joints + 6 + 2 + 3 + 1
+    assert vec.single_observation_space.shape == (size,)
     flat, _ = vec.reset(seed=0)
-    assert flat.shape == (2, 72)
+    assert flat.shape == (2, size)
     vec.close()
     with pytest.raises(ValueError, match="native"):
         mjwarp.make_swim_vector_env(2, task_kwargs={"water": "points"})
@@ -106,8 +110,9 @@ def test_world_equals_the_single_gymnasium_env():
     swims it backwards, so the goal is drawn opposite the body (heading_range pi, a seed whose
     world 0 faces away) and the rewards are not all zero. Bounds: float32 states against
     float64 (docs/warp.md: CoM within ~1e-6 m per second of a smooth gait); the reward is
-    tolerance(v, 0.02 BL/s) x the rate factor of the same commands on both sides, so its error
-    is |dv| / 0.02 at most. (Random 30 Hz bang-bang actions drift more: docs/warp.md.)"""
+    tolerance(v, target) x the rate factor of the same commands on both sides, so its error
+    is |dv| / target at most (the native target, ``TARGET_SPEEDS``). (Random 30 Hz bang-bang
+    actions drift more: docs/warp.md.)"""
     e = _env(heading_range=math.pi)
     seed = next(s for s in range(100) if e.reset(seed=s)[0]["direction"][0, 0] < -0.7)
     single = gymnasium.make(
@@ -130,7 +135,7 @@ def test_world_equals_the_single_gymnasium_env():
         np.testing.assert_allclose(e.com[0], com, rtol=0, atol=1e-5)
         dv = abs(obs["mean_velocity"][0, 0] - so["mean_velocity"][0])
         assert dv <= 2e-5  # body lengths/s: 9 um/s
-        assert abs(r[0] - sr) <= dv / 0.02 + 1e-12
+        assert abs(r[0] - sr) <= dv / TARGET_SPEEDS["native"] + 1e-12
         np.testing.assert_allclose(obs["pressures"][0], so["pressures"], atol=1e-5)
         np.testing.assert_allclose(obs["joint_positions"][0], so["joint_positions"], atol=1e-5)
         np.testing.assert_allclose(obs["direction"][0], so["direction"], atol=1e-4)
@@ -141,7 +146,7 @@ def test_world_equals_the_single_gymnasium_env():
     r_vec, r_single, dvs = np.array(rewards).T
     assert r_single.max() > 0.05  # the comparison saw non-zero rewards
     # the return: measured 0.2 % apart (1.8169 vs 1.8205), within the bound of the steps'
-    assert abs(r_vec.sum() - r_single.sum()) <= dvs.sum() / 0.02 + 1e-12
+    assert abs(r_vec.sum() - r_single.sum()) <= dvs.sum() / TARGET_SPEEDS["native"] + 1e-12
     e.close()
     single.close()
 

@@ -1,0 +1,48 @@
+"""Documented deviations: where a MuJoCo water mode cannot follow the reference by design.
+
+A deviation names a water mode (``Report.mode``), a scenario and the metrics that the mode's
+physics cannot meet there, with the measured cause. A report that fails *only* those metrics is
+shown as DEVIATION (the report and the page say which metrics and why) instead of FAIL; any
+other failing metric still fails it, and the metrics keep their tolerances and verdicts. Nothing
+here moves a tolerance: it records what issue 12 allows for the native drop ("a measured,
+documented deviation that the report shows as such").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Deviation:
+    """A MuJoCo water mode's known, measured departure from the reference on one scenario."""
+
+    mode: str  # Report.mode, e.g. "native"
+    scenario: str  # Scenario.name, e.g. "drop"
+    metrics: tuple[str, ...]
+    why: str
+    doc: str  # where the measurement is written down
+
+
+DEVIATIONS: tuple[Deviation, ...] = (
+    Deviation(
+        "native",
+        "drop",
+        ("head_max", "tail_max", "com_max", "water_fz_rms"),
+        "MuJoCo's fluid model has no free surface: the lumped drag spheres act in the air too, "
+        "so the falling snake reaches the water at ~1 m/s instead of 2.4 m/s and lands late "
+        "(its float and its swimming are unaffected).",
+        "docs/mujoco.md, 'Water models'",
+    ),
+)
+
+
+def deviation_of(mode: str, scenario: str, failed: list[str]) -> Deviation | None:
+    """The deviation that covers every one of ``failed`` for ``mode`` on ``scenario``, if any
+    (None also when nothing failed)."""
+    if not failed:
+        return None
+    for d in DEVIATIONS:
+        if d.mode == mode and d.scenario == scenario and set(failed) <= set(d.metrics):
+            return d
+    return None

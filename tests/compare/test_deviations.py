@@ -1,0 +1,21 @@
+"""Documented deviations (compare.deviations): a report is DEVIATION only when every failing
+metric is one its deviation names, for that water mode and scenario."""
+
+from __future__ import annotations
+
+from compare.deviations import DEVIATIONS, deviation_of
+
+
+def test_native_drop_deviation_covers_only_its_metrics() -> None:
+    d = deviation_of("native", "drop", ["head_max", "water_fz_rms"])
+    assert d is not None and d.mode == "native" and d.scenario == "drop"
+    # any metric outside the list, another scenario or another mode fails as before
+    assert deviation_of("native", "drop", ["head_max", "equilibrium_depth"]) is None
+    assert deviation_of("native", "gait1", ["head_max"]) is None
+    assert deviation_of("points", "drop", ["head_max"]) is None
+    assert deviation_of("native", "drop", []) is None  # nothing failed: a PASS, not a deviation
+
+
+def test_every_deviation_says_why_and_where() -> None:
+    for d in DEVIATIONS:
+        assert d.metrics and len(d.why) > 40 and d.doc.startswith("docs/")
