@@ -42,6 +42,7 @@ from mujoco import rollout  # noqa: E402
 
 from custom_model import scenarios  # noqa: E402
 from softsnake_mj import MjcfOptions, simulate  # noqa: E402
+from softsnake_mj.options import LEGACY_MECHANISM  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 
 SECONDS = 4.0
@@ -102,15 +103,7 @@ def batch_points(sc, options: MjcfOptions) -> float:
     return BATCH * SECONDS / (time.perf_counter() - start)
 
 
-# The mechanism before issue 12 (5 links, spatial tendons, implicitfast, tail root, no refined
-# start), with the law compiled: what the defaults replaced.
-BEFORE = dict(
-    links_per_module=5,
-    actuation="spatial",
-    integrator="implicitfast",
-    root="tail",
-    transient_substeps=1,
-)
+BEFORE = LEGACY_MECHANISM  # the mechanism before issue 12 (MjcfOptions.legacy())
 
 VARIANTS = {
     "numpy": MjcfOptions(law_path="numpy"),

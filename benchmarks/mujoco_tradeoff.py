@@ -28,16 +28,10 @@ from custom_model import scenarios  # noqa: E402
 from custom_model.errors import SimulationError  # noqa: E402
 from custom_model.simulate import simulate as reference  # noqa: E402
 from softsnake_mj import MjcfOptions, simulate  # noqa: E402
+from softsnake_mj.options import LEGACY_MECHANISM  # noqa: E402
 
-# Every row names its whole mechanism: BEFORE is the one the defaults replaced in issue 12
-# (5 links, spatial tendons, implicitfast, tail root, no refined start).
-BEFORE = dict(
-    links_per_module=5,
-    actuation="spatial",
-    integrator="implicitfast",
-    root="tail",
-    transient_substeps=1,
-)
+# Every row names its whole mechanism: BEFORE is the one the defaults replaced in issue 12.
+BEFORE = LEGACY_MECHANISM
 FIXED = dict(BEFORE, actuation="fixed", integrator="Euler")
 MID = dict(FIXED, root="middle")
 CONFIGS: list[tuple[str, dict]] = [

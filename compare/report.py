@@ -234,10 +234,11 @@ class CrossValidation:
             extra = "" if r.passed else "  failing: " + ", ".join(r.failed)
             if r.deviation is not None:
                 extra += f" (documented deviation: {r.deviation.why} {r.deviation.doc})"
-            lines.append(f"  {r.verdict:<4}  {r.label:<16}{extra}")
+            lines.append(f"  {r.verdict:<9}  {r.label:<16}{extra}")
         for water, m in self.ranking.items():
             tag = "PASS" if m.passed else "FAIL"
-            lines.append(f"  {tag}  ranking/{water:<8} gait 1 vs gait 2 ranked alike: {m.passed}")
+            alike = f"gait 1 vs gait 2 ranked alike: {m.passed}"
+            lines.append(f"  {tag:<9}  ranking/{water:<8} {alike}")
         for r in self.reports:
             lines += [f"  skip  {r.label}: {why}" for why in r.skipped.values()]
         lines += [f"  note  {n}" for n in self.notes]

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from custom_model.errors import SimulationError
 from custom_model.scenarios import Scenario
 from softsnake_mj.model import derive_timestep
-from softsnake_mj.options import MjcfOptions
+from softsnake_mj.options import LEGACY_MECHANISM, MjcfOptions
 
 from .envelope import paper_case, speed_error, wave_case
 from .report import compare_backends, run_reference
@@ -52,15 +52,7 @@ def _c(label: str, **fields: object) -> Config:
     return Config(label, tuple(fields.items()))
 
 
-# The mechanism MjcfOptions had before issue 12 (spatial actuator tendons, implicitfast, the
-# root at the tail, no refined start), kept as a row: what the defaults replaced.
-_BEFORE = dict(
-    links_per_module=5,
-    actuation="spatial",
-    integrator="implicitfast",
-    root="tail",
-    transient_substeps=1,
-)
+_BEFORE = LEGACY_MECHANISM  # the mechanism the defaults replaced (MjcfOptions.legacy())
 
 CONFIGS: tuple[Config, ...] = (
     _c("points default", water="points"),

@@ -19,6 +19,14 @@ DEFAULT_LINKS = 10
 # one place, so a model built with MjcfOptions() and a pose mapped without options agree.
 DEFAULT_ACTUATION = "fixed"
 DEFAULT_ROOT = "middle"
+# The mechanism MjcfOptions had before issue 12 (MjcfOptions.legacy()).
+LEGACY_MECHANISM = dict(
+    links_per_module=5,
+    actuation="spatial",
+    integrator="implicitfast",
+    root="tail",
+    transient_substeps=1,
+)
 
 
 @dataclass(frozen=True)
@@ -104,6 +112,13 @@ class MjcfOptions:
         return cls(
             **{**dict(links_per_module=10, timestep=1 / 960, transient_substeps=8), **overrides}
         )
+
+    @classmethod
+    def legacy(cls, **overrides: object) -> MjcfOptions:
+        """The defaults before issue 12 (5 links, spatial actuator tendons, implicitfast, the
+        root at the tail, no refined start): kept so that comparisons with earlier results
+        name them once (``docs/validation.md``, "Choosing the defaults")."""
+        return cls(**{**LEGACY_MECHANISM, **overrides})
 
     def __post_init__(self) -> None:
         lo, hi = LINKS_RANGE

@@ -54,10 +54,8 @@ def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
     # the numpy law path: the compiled one only adds its plugin instance to the same model;
     # the defaults of before the split (issue 12 changed them), at the file's own step
     # (derive_timestep now also bounds the explicit support damping's rate)
-    before = dict(links_per_module=5, actuation="spatial", integrator="implicitfast")
-    before.update(root="tail", transient_substeps=1, timestep=float(old.opt.timestep))
     p, w = SnakeParams(), WaterParams()
-    o = MjcfOptions(water=water, law_path="numpy", **before)
+    o = MjcfOptions.legacy(water=water, law_path="numpy", timestep=float(old.opt.timestep))
     new = mujoco.MjModel.from_xml_string(build_mjcf(p, w, o))
     a, b = _numeric_fields(old), _numeric_fields(new)
     assert a.keys() == b.keys()

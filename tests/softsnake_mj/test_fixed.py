@@ -18,6 +18,7 @@ from softsnake_mj.model import (
     qvel_from_reference,
     reference_from_qpos,
 )
+from softsnake_mj.options import LEGACY_MECHANISM
 from softsnake_mj.water.skin import SkinKernel
 
 FIXED = dict(links_per_module=5, actuation="fixed", integrator="Euler", timestep=1 / 240)
@@ -75,15 +76,9 @@ def free_drift(options: MjcfOptions, ramp_time: float = 0.0, duration: float = 3
     return float(np.linalg.norm(tr.com[-1] - tr.com[0]))
 
 
-# The mechanism before issue 12 (spatial tendons, implicitfast, tail root, no refined start):
-# where the free-space drift was measured (131 mm in 10 s at 1/240 s, 33 mm at 1/960 s).
-BEFORE = dict(
-    links_per_module=5,
-    actuation="spatial",
-    integrator="implicitfast",
-    root="tail",
-    transient_substeps=1,
-)
+# The mechanism before issue 12, where the free-space drift was measured (131 mm in 10 s at
+# 1/240 s, 33 mm at 1/960 s).
+BEFORE = LEGACY_MECHANISM
 
 
 @pytest.mark.parametrize("extra", [BEFORE, {**BEFORE, **FIXED}], ids=["spatial", "fixed"])

@@ -41,3 +41,16 @@ def test_option_sets_are_valid_and_take_overrides() -> None:
     assert MjcfOptions.fast(water="native").water == "native"
     with pytest.raises(ValueError, match="MjcfOptions.root"):
         MjcfOptions.fast(root="head")
+
+
+def test_legacy_options_are_the_mechanism_before_issue_12() -> None:
+    """MjcfOptions.legacy(): the defaults the envelope replaced, overridable field by field."""
+    o = MjcfOptions.legacy(water="native")
+    assert (o.links_per_module, o.actuation, o.integrator, o.root, o.transient_substeps) == (
+        5,
+        "spatial",
+        "implicitfast",
+        "tail",
+        1,
+    )
+    assert o.water == "native" and MjcfOptions.legacy(links_per_module=8).links_per_module == 8
