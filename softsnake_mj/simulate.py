@@ -182,8 +182,9 @@ class SnakeModel:
     def advance(self, ctrl: np.ndarray, t0: float) -> None:
         """Take len(ctrl) physics steps from simulated time t0 [s] with the given pressures.
 
-        The loops are written per water path: at 10 links a step costs ~33 us, so Python's
-        per-step overhead counts (the plugin's split test reads its state in place)."""
+        One loop per water path, with nothing but the step in it: a 10-link step is cheap
+        enough that Python's per-step overhead counts (the plugin's split test reads its state
+        in place)."""
         m, d, dt = self.model, self.data, self.model.opt.timestep
         warn = d.warning[mujoco.mjtWarning.mjWARN_BADQACC]
         kernel = self.kernel

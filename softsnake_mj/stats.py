@@ -25,7 +25,7 @@ class MujocoStats(RunStats):
     water: str
     coupling: str
     integrator: str
-    actuation: str = "spatial"
+    actuation: str = "spatial"  # the defaults of runs that did not record them (before 12)
     root: str = "tail"
 
     def to_dict(self) -> dict[str, Any]:

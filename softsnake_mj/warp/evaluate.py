@@ -120,6 +120,8 @@ class WarpRun:
             water=self.stats["water"],
             coupling=self.stats["coupling"],
             integrator=self.stats["integrator"],
+            actuation=self.stats["actuation"],
+            root=self.stats["root"],
             extra={k: self.stats[k] for k in WARP_STATS},
         ).to_dict()
         return Trajectory(
@@ -255,6 +257,8 @@ def _run_group(
         "water": snake.water,
         "coupling": options.coupling,
         "integrator": options.integrator,
+        "actuation": options.actuation,
+        "root": options.root,
     }
     runs = []
     for b, sc in enumerate(batch):
