@@ -109,6 +109,12 @@ class WarpBatch:
         self._base.zero_()
         self.steps = 0
 
+    def set_timestep(self, timestep: float) -> None:
+        """The step of the steps that follow [s] (every world; the start's refinement runs
+        at a fraction of the model's step). Captured CUDA graphs read it from the device."""
+        self.model.opt.timestep.fill_(float(timestep))
+        self.timestep = float(timestep)
+
     @property
     def qpos(self) -> np.ndarray:
         """Positions (nworld, nq) after the steps taken (a host copy, float32)."""

@@ -159,9 +159,8 @@ def run_batch(
         device: warp device ("cpu", "cuda:0"); None: CUDA when present, else CPU.
         output_rate: samples per second overriding each ``scenario.output_rate`` [Hz].
 
-    The start's refinement (``MjcfOptions.transient_substeps``) is not applied on the device:
-    every world steps at the options' step from t = 0 (compare with ``simulate`` at
-    ``transient_substeps=1``).
+    The start's refinement (``MjcfOptions.transient_substeps``) runs on the device as in
+    ``simulate``: the first ``transient_time`` at dt / n.
     """
     options = options or MjcfOptions(water="native")
     if options.water not in BATCHED_WATERS:
@@ -233,19 +232,20 @@ def _run_group(
     )
     engine = WarpBatch(m, snake.data, len(batch), device=device)
     engine.set_state(qpos, qvel)
+    start = _RefinedStart(snake, batch, engine, n_steps)
     # The states at every output step of any world, float32 as the device holds them (the
     # initial state too: the device starts from its float32 rounding), (marks, nworld, n).
     marks = np.unique(np.concatenate([[0], *steps]))
     q_at = np.empty((len(marks), len(batch), m.nq), np.float32)
     v_at = np.empty((len(marks), len(batch), m.nv), np.float32)
     q_at[0], v_at[0] = qpos, qvel
-    start = time.perf_counter()
+    tic = time.perf_counter()
     for k in range(1, len(marks)):
-        engine.advance(ctrl[marks[k - 1] : marks[k]])
+        start.advance(marks[k - 1], marks[k], ctrl)
         q_at[k], v_at[k] = engine.qpos, engine.qvel
-    wall = time.perf_counter() - start
+    wall = time.perf_counter() - tic
     engine.check_capacity()
-    first_bad = engine.first_bad_step
+    first_bad = start.coarse_steps(engine.first_bad_step)
     stats = {
         "engine": "mujoco_warp",
         "device": engine.device,
@@ -265,12 +265,46 @@ def _run_group(
         error = None
         if 0 <= first_bad[b] <= steps[b][-1]:
             msg = f"the state diverged (MuJoCo Warp world {b}, scenario {sc.name!r})"
-            error = SimulationError(msg, float(first_bad[b]) * dt)
+            error = SimulationError(msg, float(first_bad[b]) * dt)  # dt / n in the start
         rows = _rows(np.searchsorted(marks, steps[b]))
         qp, qv = q_at[rows, b], v_at[rows, b]
         stat = dict(stats, world=b)
         runs.append(WarpRun(sc, t_outs[b], error, steps[b], qp, qv, controls[b], stat, snake))
     return runs
+
+
+class _RefinedStart:
+    """The start's refinement on the device, as ``SnakeModel.run_steps`` does it: the first
+    ``transient_steps`` steps as ``transient_substeps`` substeps of dt / n each, with the
+    pressures at the substeps' own times; then the model's step."""
+
+    def __init__(self, snake: SnakeModel, batch: list[Scenario], engine, n_steps: int) -> None:
+        self.engine = engine
+        self.dt = snake.model.opt.timestep
+        self.n = snake.options.transient_substeps
+        self.n_fine = min(snake.transient_steps(), n_steps)
+        times = np.arange(self.n_fine * self.n) / self.n * self.dt
+        self.fine = np.stack(
+            [gait_controls(sc, np.minimum(times, sc.duration)) for sc in batch], axis=1
+        )
+
+    def advance(self, a: int, b: int, ctrl: np.ndarray) -> None:
+        """Steps a .. b - 1 (in the model's steps); ``ctrl`` the pressures at each step."""
+        if a < self.n_fine:
+            end = min(b, self.n_fine)
+            self.engine.set_timestep(self.dt / self.n)
+            self.engine.advance(self.fine[a * self.n : end * self.n])
+            self.engine.set_timestep(self.dt)
+            a = end
+        if b > a:
+            self.engine.advance(ctrl[a:b])
+
+    def coarse_steps(self, launched: np.ndarray) -> np.ndarray:
+        """Per world, the launched step count (substeps in the start) as a count of the
+        model's steps, fractional in the start (-1 stays -1)."""
+        fine = self.n_fine * self.n
+        out = np.where(launched <= fine, launched / self.n, launched - fine + self.n_fine)
+        return np.where(launched < 0, -1, out)
 
 
 def _rows(index: np.ndarray) -> slice | np.ndarray:

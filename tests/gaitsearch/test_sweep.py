@@ -18,7 +18,6 @@ from gaitsearch.report import build_report
 from gaitsearch.rows import COLUMNS, SweepRow
 from gaitsearch.sweep import run_sweep
 from softsnake_cli.main import main
-from softsnake_mj.options import MjcfOptions
 
 FAST = 4.0  # rad/s: a 1.6 s period keeps the MuJoCo runs of the bookkeeping tests short
 NATIVE = SweepConfig(backend="mujoco", periods=2)
@@ -212,22 +211,17 @@ def test_dask_cluster_gives_the_rows_of_the_local_run(uninterrupted):
     assert on_dask.n_run == 2 and on_dask.rows == result.rows[1:]
 
 
-def test_warp_executor_gives_the_rows_of_the_local_run_within_float32():
+def test_warp_executor_gives_the_rows_of_the_local_run_within_float32(uninterrupted):
     """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (issue 15's
     bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""
     from softsnake_mj.warp import available
 
     if not available():
         pytest.skip("MuJoCo Warp is not installed (pip install 'softsnake[warp]')")
-    # Warp steps without the start's refinement (softsnake_mj.warp.run_batch): the local run
-    # it is compared with skips it too
-    unrefined = dataclasses.replace(
-        NATIVE, mj_options=MjcfOptions(water="native", transient_substeps=1)
-    )
-    local = run_sweep(GRID[1:], unrefined, workers=2, progress=False)
-    on_warp = run_sweep(GRID[1:], unrefined, executor="warp", progress=False)
+    _, result = uninterrupted
+    on_warp = run_sweep(GRID[1:], NATIVE, executor="warp", progress=False)
     assert on_warp.n_run == 2
-    for row, ref in zip(on_warp.rows, local.rows, strict=True):
+    for row, ref in zip(on_warp.rows, result.rows[1:], strict=True):
         assert row.status == ref.status == "ok" and row.key == ref.key
         assert row.speed == pytest.approx(ref.speed, rel=5e-3)
 

@@ -20,8 +20,7 @@ from custom_model import Gait, SimulationError, scenarios  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 from softsnake_mj.warp import WarpBatch, evaluate_batch, gait_controls, run_batch  # noqa: E402
 
-# Warp steps without the start's refinement: simulate compared at the same steps.
-OPTIONS = softsnake_mj.MjcfOptions(water="native", transient_substeps=1)
+OPTIONS = softsnake_mj.MjcfOptions(water="native")  # the start refined on both engines
 # Four serpentine waves fast enough (periods 1.3-1.6 s) that the SPEC-6 speed window of two
 # periods fits in a short run on the slow CPU device.
 GAITS = (
@@ -96,7 +95,9 @@ def test_divergence_names_world_and_time():
     bad = dataclasses.replace(ok, name="bad", qd0=tuple(qd0))
     good, err = evaluate_batch([ok, bad], OPTIONS, device="cpu", on_error="return")
     assert isinstance(err, SimulationError)
-    assert err.t == pytest.approx(good.metadata["solver"]["timestep"])
+    # its first step: a substep of the refined start (dt / transient_substeps), as simulate's
+    first_step = good.metadata["solver"]["timestep"] / OPTIONS.transient_substeps
+    assert err.t == pytest.approx(first_step)
     assert "bad" in str(err)
     assert np.all(np.isfinite(good.com))
     with pytest.raises(SimulationError, match="world 1"):
