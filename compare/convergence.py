@@ -208,7 +208,7 @@ def convergence_study(
     "free" coupling runs only up to ``free_max_links`` links. A run that diverges is recorded
     with its error message rather than stopping the study.
     """
-    from softsnake_mj.mjcf import derive_timestep
+    from softsnake_mj.model import derive_timestep
 
     base = base or MjcfOptions()
     study = ConvergenceStudy(scenario.name)

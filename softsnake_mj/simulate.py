@@ -23,7 +23,7 @@ from .stats import MujocoStats
 from .water.mode import acting_water, check_integrator
 from .water.readout import NativeReadout
 from .water.skin import SkinKernel
-from .water.step import MAX_DAMPING_STEP, finish_plugin_step, finish_points_step
+from .water.step import finish_points_step, plugin_points_step
 from .water.volume import HullKernel
 from .water.volume_readout import HullNativeReadout
 
@@ -180,38 +180,23 @@ class SnakeModel:
             self.advance(ctrl[n_fine:], (first + n_fine) * dt)
 
     def advance(self, ctrl: np.ndarray, t0: float) -> None:
-        """Take len(ctrl) physics steps from simulated time t0 [s] with the given pressures.
-
-        One loop per water path, with nothing but the step in it: a 10-link step is cheap
-        enough that Python's per-step overhead counts (the plugin's split test reads its state
-        in place)."""
+        """Take len(ctrl) physics steps from simulated time t0 [s] with the given pressures."""
         m, d, dt = self.model, self.data, self.model.opt.timestep
-        warn = d.warning[mujoco.mjtWarning.mjWARN_BADQACC]
+        bad = mujoco.mjtWarning.mjWARN_BADQACC
         kernel = self.kernel
-        if self.water == "points" and not self.in_plugin:  # the numpy law
-            for i in range(len(ctrl)):
-                d.ctrl[:] = ctrl[i]
+        numpy_law = self.water == "points" and not self.in_plugin
+        plugin_law = self.water == "points" and self.in_plugin
+        for i in range(len(ctrl)):
+            d.ctrl[:] = ctrl[i]
+            if numpy_law:
                 mujoco.mj_step1(m, d)
                 finish_points_step(m, d, kernel, kernel.step_forces(d))
-                if warn.number:
-                    self.check(t0 + (i + 1) * dt)
-        elif self.water == "points":  # the plugin: mj_step1 evaluates the law
-            rate = d.plugin_state  # [0]: the step's support damping rate [1/s]
-            for i in range(len(ctrl)):
-                d.ctrl[:] = ctrl[i]
-                mujoco.mj_step1(m, d)
-                if rate[0] * dt > MAX_DAMPING_STEP:
-                    finish_plugin_step(m, d)
-                else:
-                    mujoco.mj_step2(m, d)
-                if warn.number:
-                    self.check(t0 + (i + 1) * dt)
-        else:
-            for i in range(len(ctrl)):
-                d.ctrl[:] = ctrl[i]
+            elif plugin_law:
+                plugin_points_step(m, d)
+            else:
                 mujoco.mj_step(m, d)
-                if warn.number:
-                    self.check(t0 + (i + 1) * dt)
+            if d.warning[bad].number:
+                self.check(t0 + (i + 1) * dt)
         self.check(t0 + len(ctrl) * dt)
 
 

@@ -25,8 +25,8 @@ class MujocoStats(RunStats):
     water: str
     coupling: str
     integrator: str
-    actuation: str = "spatial"  # the defaults of runs that did not record them (before 12)
-    root: str = "tail"
+    actuation: str
+    root: str
 
     def to_dict(self) -> dict[str, Any]:
         """The keys of ``metadata["solver"]`` in the order reports have always had."""

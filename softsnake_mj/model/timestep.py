@@ -17,6 +17,7 @@ from custom_model.params import SnakeParams, WaterParams
 from ..options import MjcfOptions
 from ..water.coefficients import water_coefficients
 from ..water.mode import acting_water
+from ..water.skin import SkinKernel
 from ..water.step import MAX_DAMPING_STEP
 from .assemble import probe_model
 from .coordinates import floating_qpos
@@ -174,19 +175,13 @@ def support_damping_rate(
     model: mujoco.MjModel, params: SnakeParams, water: WaterParams, links_per_module: int
 ) -> float:
     """The explicit support damping's rate max_b c_w n_b / m_b [1/s] of the floating chain
-    (n_b the blend weights of the keel points link b carries, m_b its mass): the rate the
-    "points" law's step compares with MAX_DAMPING_STEP / dt (``softsnake_mj.water.step``)."""
+    with its keel rows wet (n_b the blend weights of the keel points link b carries, m_b its
+    mass): what ``SkinKernel.step_forces`` returns and the step compares with
+    MAX_DAMPING_STEP / dt (``softsnake_mj.water.step``)."""
     geo = chain_geometry(params, water, links_per_module)
+    kernel = SkinKernel(model, geo, water)
     ring = geo.keel_points() // geo.sigma.size
-    k, f = geo.ring_body[ring], geo.ring_frac[ring]
-    wet = np.zeros(geo.nb + 1)
-    np.add.at(wet, k, 1.0 - f)
-    np.add.at(wet, k + 1, f)
-    obj = mujoco.mjtObj.mjOBJ_BODY
-    mass = np.array(
-        [model.body_mass[mujoco.mj_name2id(model, obj, f"link{b}")] for b in range(geo.nb)]
-    )
-    return water.support_damping * float(np.max(wet[: geo.nb] / mass))
+    return float((kernel.weights[ring].sum(axis=0) * kernel.damping_rate).max())
 
 
 def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:

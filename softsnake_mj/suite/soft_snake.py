@@ -407,8 +407,8 @@ def swim(
     """The ``swim`` task (module docstring); ``random`` seeds the heading and direction;
     ``target_speed`` [body lengths/s] (None: the water's, ``TARGET_SPEEDS``);
     ``pressure_time_constant`` [s] replaces ``params``' own; ``links_per_module`` (default
-    ``MjcfOptions()``'s),
-    ``law_path`` (default "plugin") and ``mjcf_options`` choose the model (:func:`configure`)."""
+    ``MjcfOptions()``'s), ``law_path`` (default "plugin") and ``mjcf_options`` choose the
+    model (:func:`configure`)."""
     params, water_params, physics = configure(
         water,
         links_per_module,

@@ -57,3 +57,10 @@ def finish_plugin_step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     redone at dt / n (the plugin's damping then unscaled) and n substeps, the law re-evaluated
     at each. The same physics as the numpy path, step for step."""
     _finish_split(model, data, float(data.plugin_state[0]), None)
+
+
+def plugin_points_step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """One "points" step with the law in the compiled plugin: ``mj_step1`` (which evaluates
+    it) and :func:`finish_plugin_step` (tests/softsnake_mj/test_plugin.py)."""
+    mujoco.mj_step1(model, data)
+    finish_plugin_step(model, data)
