@@ -12,10 +12,10 @@ On the paper's gait 1 from its floating start, all ratios measured in one run:
   1/60 s;
 for each: single thread ``softsnake_mj.simulate`` end to end on the whole gait 1 (37.7 s, outputs
 at 30 Hz) and the bare step loop over 4 s (steps per second, real-time factor = simulated /
-wall time); and a batch of 8 rollouts of 4 s on
-2 threads: ``mujoco.rollout`` wherever the step is Python-free (native, none, the plugin), else
-2 Python threads stepping their own models. Aggregate real-time factor = rollouts * simulated
-time / wall time.
+wall time; the best of REPEATS runs each, as ``timeit`` reports); and a batch of 8 rollouts of
+4 s on 2 threads: ``mujoco.rollout`` wherever the step is Python-free (native, none, the
+plugin), else 2 Python threads stepping their own models. Aggregate real-time factor =
+rollouts * simulated time / wall time.
 Targets on 2 cores (issue 12): default path >= 50x; native >= 100x single-threaded and >= 150x
 batched. The machine may be shared: the numbers are wall-clock and say nothing about other
 loads.
@@ -47,19 +47,25 @@ from softsnake_mj.simulate import SnakeModel  # noqa: E402
 
 SECONDS = 4.0
 BATCH = 8
+REPEATS = 3  # single-thread timings: the best of this many runs
 THREADS = 2
 FAST_STEP = 1 / 60  # s: the "fast native" variant's step (integrator "discrete")
 
 
 def single(sc, options: MjcfOptions) -> dict[str, float]:
-    tr = simulate(scenarios.gait1(), options)  # the paper's whole gait 1 (37.7 s)
-    stats = tr.metadata["solver"]
-    snake = SnakeModel.build(sc, options)
-    dt = snake.model.opt.timestep
-    ctrl = snake.controls(np.arange(int(round(SECONDS / dt))) * dt)
-    start = time.perf_counter()
-    snake.advance(ctrl, 0.0)
-    loop = time.perf_counter() - start
+    """Best of REPEATS runs of each (the least disturbed by other loads, as ``timeit``
+    reports): ``simulate`` on the whole gait 1 and the bare step loop from a fresh model."""
+    sim = [simulate(scenarios.gait1(), options).metadata["solver"] for _ in range(REPEATS)]
+    stats = max(sim, key=lambda s: s["realtime_factor"])
+    loops = []
+    for _ in range(REPEATS):
+        snake = SnakeModel.build(sc, options)
+        dt = snake.model.opt.timestep
+        ctrl = snake.controls(np.arange(int(round(SECONDS / dt))) * dt)
+        start = time.perf_counter()
+        snake.advance(ctrl, 0.0)
+        loops.append(time.perf_counter() - start)
+    loop = min(loops)
     return {
         "dt_ms": dt * 1e3,
         "sim_steps_s": stats["steps_per_s"],

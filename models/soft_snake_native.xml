@@ -6,16 +6,16 @@
   <size memory="8M" />
   <default>
     <default class="slide">
-      <joint type="slide" axis="0 0 1" damping="1800" />
+      <joint type="slide" axis="0 0 1" damping="1800" stiffness="444840.885715" />
     </default>
     <default class="hinge">
-      <joint type="hinge" axis="0 -1 0" pos="0 0 -0.009125" damping="0.28125" />
+      <joint type="hinge" axis="0 -1 0" pos="0 0 -0.009125" damping="0.28125" stiffness="69.506388393" />
     </default>
     <default class="slide_rev">
-      <joint type="slide" axis="0 0 -1" damping="1800" />
+      <joint type="slide" axis="0 0 -1" damping="1800" stiffness="444840.885715" />
     </default>
     <default class="hinge_rev">
-      <joint type="hinge" axis="0 1 0" pos="0 0 0.005875" damping="0.28125" />
+      <joint type="hinge" axis="0 1 0" pos="0 0 0.005875" damping="0.28125" stiffness="69.506388393" />
     </default>
     <default class="link">
       <geom type="capsule" size="0.0125" material="skin" contype="0" conaffinity="0" group="1" mass="0" />
@@ -31,10 +31,10 @@
       <general gainprm="41.1666666667" ctrlrange="0 3" />
     </default>
     <default class="even_slide">
-      <tendon stiffness="114000" damping="0" springlength="0" />
+      <tendon stiffness="-44484.0885715" damping="0" springlength="0" />
     </default>
     <default class="even_hinge">
-      <tendon stiffness="17.8125" damping="0" springlength="0" />
+      <tendon stiffness="-6.9506388393" damping="0" springlength="0" />
     </default>
     <default class="support">
       <geom type="sphere" contype="0" mass="0" size="0.0005" conaffinity="1" condim="1" group="4" solimp="0.01 0.01 0.001 0.5 2" />
@@ -1079,221 +1079,77 @@
       <joint joint="slide30" coef="1" />
       <joint joint="hinge30" coef="-0.0125" />
     </fixed>
-    <fixed name="even_slide2" class="even_slide">
+    <fixed name="module1_slides" class="even_slide">
+      <joint joint="slide1" coef="1" />
       <joint joint="slide2" coef="1" />
-      <joint joint="slide1" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge2" class="even_hinge">
-      <joint joint="hinge2" coef="1" />
-      <joint joint="hinge1" coef="-1" />
-    </fixed>
-    <fixed name="even_slide3" class="even_slide">
       <joint joint="slide3" coef="1" />
-      <joint joint="slide2" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge3" class="even_hinge">
-      <joint joint="hinge3" coef="1" />
-      <joint joint="hinge2" coef="-1" />
-    </fixed>
-    <fixed name="even_slide4" class="even_slide">
       <joint joint="slide4" coef="1" />
-      <joint joint="slide3" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge4" class="even_hinge">
-      <joint joint="hinge4" coef="1" />
-      <joint joint="hinge3" coef="-1" />
-    </fixed>
-    <fixed name="even_slide5" class="even_slide">
       <joint joint="slide5" coef="1" />
-      <joint joint="slide4" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge5" class="even_hinge">
-      <joint joint="hinge5" coef="1" />
-      <joint joint="hinge4" coef="-1" />
-    </fixed>
-    <fixed name="even_slide6" class="even_slide">
       <joint joint="slide6" coef="1" />
-      <joint joint="slide5" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge6" class="even_hinge">
-      <joint joint="hinge6" coef="1" />
-      <joint joint="hinge5" coef="-1" />
-    </fixed>
-    <fixed name="even_slide7" class="even_slide">
       <joint joint="slide7" coef="1" />
-      <joint joint="slide6" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge7" class="even_hinge">
-      <joint joint="hinge7" coef="1" />
-      <joint joint="hinge6" coef="-1" />
-    </fixed>
-    <fixed name="even_slide8" class="even_slide">
       <joint joint="slide8" coef="1" />
-      <joint joint="slide7" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge8" class="even_hinge">
-      <joint joint="hinge8" coef="1" />
-      <joint joint="hinge7" coef="-1" />
-    </fixed>
-    <fixed name="even_slide9" class="even_slide">
       <joint joint="slide9" coef="1" />
-      <joint joint="slide8" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge9" class="even_hinge">
-      <joint joint="hinge9" coef="1" />
-      <joint joint="hinge8" coef="-1" />
-    </fixed>
-    <fixed name="even_slide10" class="even_slide">
       <joint joint="slide10" coef="1" />
-      <joint joint="slide9" coef="-1" />
     </fixed>
-    <fixed name="even_hinge10" class="even_hinge">
+    <fixed name="module1_hinges" class="even_hinge">
+      <joint joint="hinge1" coef="1" />
+      <joint joint="hinge2" coef="1" />
+      <joint joint="hinge3" coef="1" />
+      <joint joint="hinge4" coef="1" />
+      <joint joint="hinge5" coef="1" />
+      <joint joint="hinge6" coef="1" />
+      <joint joint="hinge7" coef="1" />
+      <joint joint="hinge8" coef="1" />
+      <joint joint="hinge9" coef="1" />
       <joint joint="hinge10" coef="1" />
-      <joint joint="hinge9" coef="-1" />
     </fixed>
-    <fixed name="even_slide12" class="even_slide">
+    <fixed name="module2_slides" class="even_slide">
+      <joint joint="slide11" coef="1" />
       <joint joint="slide12" coef="1" />
-      <joint joint="slide11" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge12" class="even_hinge">
-      <joint joint="hinge12" coef="1" />
-      <joint joint="hinge11" coef="-1" />
-    </fixed>
-    <fixed name="even_slide13" class="even_slide">
       <joint joint="slide13" coef="1" />
-      <joint joint="slide12" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge13" class="even_hinge">
-      <joint joint="hinge13" coef="1" />
-      <joint joint="hinge12" coef="-1" />
-    </fixed>
-    <fixed name="even_slide14" class="even_slide">
       <joint joint="slide14" coef="1" />
-      <joint joint="slide13" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge14" class="even_hinge">
-      <joint joint="hinge14" coef="1" />
-      <joint joint="hinge13" coef="-1" />
-    </fixed>
-    <fixed name="even_slide15" class="even_slide">
       <joint joint="slide15" coef="1" />
-      <joint joint="slide14" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge15" class="even_hinge">
-      <joint joint="hinge15" coef="1" />
-      <joint joint="hinge14" coef="-1" />
-    </fixed>
-    <fixed name="even_slide16" class="even_slide">
       <joint joint="slide16" coef="1" />
-      <joint joint="slide15" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge16" class="even_hinge">
-      <joint joint="hinge16" coef="1" />
-      <joint joint="hinge15" coef="-1" />
-    </fixed>
-    <fixed name="even_slide17" class="even_slide">
       <joint joint="slide17" coef="1" />
-      <joint joint="slide16" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge17" class="even_hinge">
-      <joint joint="hinge17" coef="1" />
-      <joint joint="hinge16" coef="-1" />
-    </fixed>
-    <fixed name="even_slide18" class="even_slide">
       <joint joint="slide18" coef="1" />
-      <joint joint="slide17" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge18" class="even_hinge">
-      <joint joint="hinge18" coef="1" />
-      <joint joint="hinge17" coef="-1" />
-    </fixed>
-    <fixed name="even_slide19" class="even_slide">
       <joint joint="slide19" coef="1" />
-      <joint joint="slide18" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge19" class="even_hinge">
-      <joint joint="hinge19" coef="1" />
-      <joint joint="hinge18" coef="-1" />
-    </fixed>
-    <fixed name="even_slide20" class="even_slide">
       <joint joint="slide20" coef="1" />
-      <joint joint="slide19" coef="-1" />
     </fixed>
-    <fixed name="even_hinge20" class="even_hinge">
+    <fixed name="module2_hinges" class="even_hinge">
+      <joint joint="hinge11" coef="1" />
+      <joint joint="hinge12" coef="1" />
+      <joint joint="hinge13" coef="1" />
+      <joint joint="hinge14" coef="1" />
+      <joint joint="hinge15" coef="1" />
+      <joint joint="hinge16" coef="1" />
+      <joint joint="hinge17" coef="1" />
+      <joint joint="hinge18" coef="1" />
+      <joint joint="hinge19" coef="1" />
       <joint joint="hinge20" coef="1" />
-      <joint joint="hinge19" coef="-1" />
     </fixed>
-    <fixed name="even_slide22" class="even_slide">
+    <fixed name="module3_slides" class="even_slide">
+      <joint joint="slide21" coef="1" />
       <joint joint="slide22" coef="1" />
-      <joint joint="slide21" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge22" class="even_hinge">
-      <joint joint="hinge22" coef="1" />
-      <joint joint="hinge21" coef="-1" />
-    </fixed>
-    <fixed name="even_slide23" class="even_slide">
       <joint joint="slide23" coef="1" />
-      <joint joint="slide22" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge23" class="even_hinge">
-      <joint joint="hinge23" coef="1" />
-      <joint joint="hinge22" coef="-1" />
-    </fixed>
-    <fixed name="even_slide24" class="even_slide">
       <joint joint="slide24" coef="1" />
-      <joint joint="slide23" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge24" class="even_hinge">
-      <joint joint="hinge24" coef="1" />
-      <joint joint="hinge23" coef="-1" />
-    </fixed>
-    <fixed name="even_slide25" class="even_slide">
       <joint joint="slide25" coef="1" />
-      <joint joint="slide24" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge25" class="even_hinge">
-      <joint joint="hinge25" coef="1" />
-      <joint joint="hinge24" coef="-1" />
-    </fixed>
-    <fixed name="even_slide26" class="even_slide">
       <joint joint="slide26" coef="1" />
-      <joint joint="slide25" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge26" class="even_hinge">
-      <joint joint="hinge26" coef="1" />
-      <joint joint="hinge25" coef="-1" />
-    </fixed>
-    <fixed name="even_slide27" class="even_slide">
       <joint joint="slide27" coef="1" />
-      <joint joint="slide26" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge27" class="even_hinge">
-      <joint joint="hinge27" coef="1" />
-      <joint joint="hinge26" coef="-1" />
-    </fixed>
-    <fixed name="even_slide28" class="even_slide">
       <joint joint="slide28" coef="1" />
-      <joint joint="slide27" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge28" class="even_hinge">
-      <joint joint="hinge28" coef="1" />
-      <joint joint="hinge27" coef="-1" />
-    </fixed>
-    <fixed name="even_slide29" class="even_slide">
       <joint joint="slide29" coef="1" />
-      <joint joint="slide28" coef="-1" />
-    </fixed>
-    <fixed name="even_hinge29" class="even_hinge">
-      <joint joint="hinge29" coef="1" />
-      <joint joint="hinge28" coef="-1" />
-    </fixed>
-    <fixed name="even_slide30" class="even_slide">
       <joint joint="slide30" coef="1" />
-      <joint joint="slide29" coef="-1" />
     </fixed>
-    <fixed name="even_hinge30" class="even_hinge">
+    <fixed name="module3_hinges" class="even_hinge">
+      <joint joint="hinge21" coef="1" />
+      <joint joint="hinge22" coef="1" />
+      <joint joint="hinge23" coef="1" />
+      <joint joint="hinge24" coef="1" />
+      <joint joint="hinge25" coef="1" />
+      <joint joint="hinge26" coef="1" />
+      <joint joint="hinge27" coef="1" />
+      <joint joint="hinge28" coef="1" />
+      <joint joint="hinge29" coef="1" />
       <joint joint="hinge30" coef="1" />
-      <joint joint="hinge29" coef="-1" />
     </fixed>
   </tendon>
   <actuator>

@@ -40,9 +40,10 @@ class MjcfOptions:
             (fewer links swim measurably fast: ``docs/validation.md``, "Choosing the
             defaults").
         coupling: "equality" (the links of a module keep equal joint values: constant
-            curvature as the reference; realised by stiff, implicitly damped fixed tendons
-            between consecutive joints, see :func:`softsnake_mj.model.coupling_gains` for why
-            not MuJoCo equality constraints) or "free" (the actuator tendons only).
+            curvature as the reference; under "fixed" actuation by the modal coupling, every
+            uneven mode of a module equally stiff, under "spatial" by stiff neighbour
+            tendons; see :func:`softsnake_mj.model.coupling_gains`, also for why not MuJoCo
+            equality constraints) or "free" (the actuator tendons only).
         water: how MuJoCo runs ``WaterParams.model``'s law: "points" (the name is kept: the
             law itself at every physics step, on the skin points for "points", on the hull
             slices for "volume"; compiled per ``law_path``), "native" (MuJoCo's own contacts
@@ -107,8 +108,10 @@ class MjcfOptions:
     @classmethod
     def accurate(cls, **overrides: object) -> MjcfOptions:
         """The accurate end: the default mechanism and 10 links at 1/960 s with the start
-        refined 8x (the step's error on the paths a few times smaller than the defaults',
-        at about half their speed). ``overrides`` replace single fields."""
+        refined 8x, at about half the defaults' speed: what is left of the step's error
+        (with the modal coupling a small share of the paths' at the defaults; the table in
+        ``docs/validation.md``, "Accuracy against speed"). ``overrides`` replace single
+        fields."""
         return cls(
             **{**dict(links_per_module=10, timestep=1 / 960, transient_substeps=8), **overrides}
         )

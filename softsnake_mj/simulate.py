@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from custom_model.conventions import bend_extension, wave_pressures
+from custom_model.conventions import actuator_lengths, bend_extension, wave_pressures
 from custom_model.errors import SimulationError
 from custom_model.progress import SimulationProgress
 from custom_model.scenarios import Scenario
@@ -17,7 +17,7 @@ from custom_model.stats import realtime_factor
 from custom_model.trajectory import SLICE_FIELDS, Trajectory, output_times
 
 from .model import chain_geometry, compile_model, qpos_from_reference, qvel_from_reference
-from .model.coordinates import reference_from_qpos
+from .model.coordinates import module_shape
 from .options import MjcfOptions
 from .stats import MujocoStats
 from .water.mode import acting_water, check_integrator
@@ -106,35 +106,40 @@ class SnakeModel:
             raise SimulationError(f"a velocity exceeds {MAX_SPEED:g} (the state diverged)", t)
 
     def sample(self) -> dict[str, np.ndarray]:
-        """Every per-sample output at the current state (recomputes derived quantities)."""
+        """Every per-sample output at the current state (recomputes derived quantities).
+
+        After ``mj_step`` the state has advanced past mjData's derived arrays: the skin and
+        slice outputs need only the link poses, the subtree centre of mass and the links'
+        velocities, so the points and volume laws recompute just those (mj_kinematics,
+        mj_comPos, mj_comVel: a third of ``mj_fwdPosition`` + ``mj_fwdVelocity``); the native
+        readout reads contact forces and needs the whole ``mj_forward``.
+        """
         m, d, s = self.model, self.data, self.scenario
-        if self.water == "points":
-            mujoco.mj_fwdPosition(m, d)
-            mujoco.mj_fwdVelocity(m, d)
-        else:
+        if self.water == "native":
             mujoco.mj_forward(m, d)
-        x, v, force, sub = self.kernel.point_forces(d)
+        else:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            mujoco.mj_comVel(m, d)
+        centres, x, v, force, sub = self.kernel.sample_points(d)
         if self.readout is not None:
             force = self.readout.forces(m, d)
         elif self.water == "none":
             force = np.zeros_like(x)
             sub = np.zeros(len(x), bool)
         o = self.options
-        tail_pose = None  # root "tail": the free joint's qpos is the base pose itself
-        if o.root != "tail":  # the tail body's pose as MuJoCo computed it (no chain product)
-            tail = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "link0")
-            tail_pose = (d.xpos[tail], d.xmat[tail])
-        q = reference_from_qpos(
-            d.qpos, s.params, o.links_per_module, o.actuation, o.root, tail_pose
-        )
-        bend, extension = bend_extension(q[6::2], q[7::2], s.params.radius)
+        phi, length = module_shape(d.qpos, s.params, o.links_per_module, o.actuation, o.root)
+        bend, extension = bend_extension(
+            *actuator_lengths(phi, length - s.params.rest_length, s.params.radius),
+            s.params.radius,
+        )  # the arithmetic of reference_from_qpos's q[6::2], q[7::2], to the last bit
         slices = {}
         if isinstance(self.kernel, HullKernel) and self.water == "points":
             slices = self.kernel.slice_outputs(d)  # the law that acted, per slice
         return {
             **slices,
             "com": d.subtree_com[1].copy(),
-            "backbone": self.kernel.ring_centres(d),
+            "backbone": centres,
             "skin": x,
             "skin_vel": v,
             "skin_force": force,

@@ -132,6 +132,28 @@ def _qvel_by_differences(
     return qvel
 
 
+def module_shape(
+    qpos: np.ndarray,
+    params: SnakeParams,
+    links_per_module: int = DEFAULT_LINKS,
+    actuation: str = DEFAULT_ACTUATION,
+    root: str = DEFAULT_ROOT,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Bend phi [rad] and length L [m] of every module (n,) of a chain state, as
+    :func:`reference_from_qpos` reads them (without the base pose, which the per-sample
+    outputs do not need)."""
+    n, N = params.n_modules, links_per_module
+    _check_actuation(actuation)
+    slide_adr, hinge_adr = joint_addresses(n * N, root)
+    theta = qpos[hinge_adr].reshape(n, N)
+    phi = theta.sum(axis=1)
+    if actuation == "fixed":
+        return phi, params.rest_length + qpos[slide_adr].reshape(n, N).sum(axis=1)
+    u, w = hinge_sides(params, N, qpos[slide_adr].reshape(n, N))
+    chord = np.sqrt(u * u + w * w + 2 * u * w * np.cos(theta))
+    return phi, (chord / sinc(theta / 2)).sum(axis=1)
+
+
 def reference_from_qpos(
     qpos: np.ndarray,
     params: SnakeParams,
@@ -151,17 +173,9 @@ def reference_from_qpos(
     """
     qpos = np.asarray(qpos, float)
     n, N = params.n_modules, links_per_module
-    _check_actuation(actuation)
     slide_adr, hinge_adr = joint_addresses(n * N, root)
     slides, hinges = qpos[slide_adr], qpos[hinge_adr]
-    theta = hinges.reshape(n, N)
-    phi = theta.sum(axis=1)
-    if actuation == "fixed":
-        length = params.rest_length + slides.reshape(n, N).sum(axis=1)
-    else:
-        u, w = hinge_sides(params, N, slides.reshape(n, N))
-        chord = np.sqrt(u * u + w * w + 2 * u * w * np.cos(theta))
-        length = (chord / sinc(theta / 2)).sum(axis=1)
+    phi, length = module_shape(qpos, params, N, actuation, root)
     rot = np.empty(9)
     mujoco.mju_quat2Mat(rot, qpos[3:7] / np.linalg.norm(qpos[3:7]))
     base = pose(qpos[0:3], rot.reshape(3, 3))

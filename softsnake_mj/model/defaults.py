@@ -77,14 +77,28 @@ def chain_defaults(
 
 
 def coupling_defaults(
-    top: ET.Element, gains: dict[str, tuple[float, float]], marker_group: int | None = None
+    top: ET.Element,
+    gains: dict[str, tuple[float, float]],
+    marker_group: int | None = None,
+    modal_n: int | None = None,
 ) -> None:
     """Classes ``even_slide`` and ``even_hinge`` of the equal-joint coupling tendons
-    (``gains``: kind -> (stiffness, damping), :func:`softsnake_mj.model.robot.coupling_gains`)."""
+    (``gains``: kind -> (stiffness, damping), :func:`softsnake_mj.model.robot.coupling_gains`).
+
+    ``modal_n`` = N (the "fixed" actuation's modal coupling): the joint classes of that kind
+    get the stiffness k_c and the tendons, on the sum of a module's N joints, -k_c / N
+    (:func:`softsnake_mj.model.robot.coupling_tendons`); None: the neighbour tendons carry
+    the gains themselves."""
     marker = {} if marker_group is None else {"group": str(marker_group)}
     for kind, (stiff, damp) in gains.items():
-        attrs = dict(stiffness=num(stiff), damping=num(damp), springlength="0")
+        tendon_k = stiff if modal_n is None else -stiff / modal_n
+        attrs = dict(stiffness=num(tendon_k), damping=num(damp), springlength="0")
         _cls(top, f"even_{kind}", "tendon", **attrs, **marker)
+        if modal_n is None:
+            continue
+        for cls in top.findall("default"):
+            if cls.get("class") in (kind, f"{kind}_rev"):
+                cls.find("joint").set("stiffness", num(stiff))
 
 
 def native_defaults(top: ET.Element, coef: NativeCoefficients) -> None:

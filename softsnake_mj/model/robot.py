@@ -7,6 +7,7 @@ comes from the classes of :mod:`softsnake_mj.model.defaults`. The scene around t
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -31,22 +32,32 @@ FIXED_COUPLING_FACTOR = 0.3  # its reduction under "fixed" actuation (explicit s
 def coupling_gains(
     params: SnakeParams, N: int, actuation: str = "spatial"
 ) -> dict[str, tuple[float, float]]:
-    """Stiffness and damping of the equal-joint couplings per joint kind, "slide" [N/m,
-    N s/m] and "hinge" [N m/rad, N m s/rad]: COUPLING_FACTOR times what the two actuators
-    put on one joint (2 K, 2 K r^2), with the actuators' damping-to-stiffness ratio eta / K.
+    """Stiffness and damping of the equal-joint coupling per joint kind, "slide" [N/m,
+    N s/m] and "hinge" [N m/rad, N m s/rad].
 
-    Under ``actuation`` "fixed" the couplings are FIXED_COUPLING_FACTOR times as stiff and
-    undamped: the joints' own damping (2 eta N per joint, implicit under every integrator)
-    damps the unequal-joint modes, and an explicit integrator (Euler) stays stable at the
-    default step only if h^2 k_c < 2 m + h d on a joint (``docs/mujoco.md``, "Fixed
-    actuators").
+    "spatial" (the legacy mechanism): the neighbour tendons q_k - q_(k-1), COUPLING_FACTOR
+    times what the two actuators put on one joint (2 K, 2 K r^2), with the actuators'
+    damping-to-stiffness ratio eta / K.
 
-    Why tendons and not MuJoCo equality constraints: ``docs/mujoco.md`` ("Coupling").
+    "fixed": the modal coupling, the energy k_c / 2 sum_k (q_k - mean q)^2 over each
+    module's joints of a kind, which puts every non-uniform mode of a module at the same
+    stiffness k_c (neighbour springs k leave the smooth ones at ~k pi^2 / N^2, and a
+    stepped-on start then bends the modules unevenly: ``docs/mujoco.md``, "Coupling"). k_c
+    is the neighbour springs' stiffest mode, 2 (1 + cos(pi / N)) k with
+    k = FIXED_COUPLING_FACTOR COUPLING_FACTOR (2 K, 2 K r^2), so the explicit stability limit
+    is the one of before (h^2 k_c < 2 m + h d on a joint, ``docs/mujoco.md``, "Fixed
+    actuators"); undamped: the joints' own damping (2 eta N per joint, implicit under every
+    integrator) damps the non-uniform modes.
+
+    Why not MuJoCo equality constraints: ``docs/mujoco.md`` ("Coupling").
     """
-    factor = COUPLING_FACTOR * (FIXED_COUPLING_FACTOR if actuation == "fixed" else 1.0)
-    k_slide = factor * 2 * params.stiffness
-    k_hinge = factor * 2 * params.stiffness * params.radius**2
-    ratio = 0.0 if actuation == "fixed" else params.damping / params.stiffness
+    if actuation == "fixed":
+        factor = FIXED_COUPLING_FACTOR * COUPLING_FACTOR * 2 * (1 + math.cos(math.pi / N))
+        k_slide = factor * 2 * params.stiffness
+        return {"slide": (k_slide, 0.0), "hinge": (k_slide * params.radius**2, 0.0)}
+    k_slide = COUPLING_FACTOR * 2 * params.stiffness
+    k_hinge = COUPLING_FACTOR * 2 * params.stiffness * params.radius**2
+    ratio = params.damping / params.stiffness
     return {"slide": (k_slide, k_slide * ratio), "hinge": (k_hinge, k_hinge * ratio)}
 
 
@@ -188,11 +199,26 @@ def actuators(
     return tendons
 
 
-def coupling_tendons(tendons: ET.Element, params: SnakeParams, N: int) -> None:
-    """Fixed tendons q_k - q_(k-1) (springlength 0) holding consecutive joints of each module
-    equal (coupling "equality"; classes ``even_slide``, ``even_hinge``)."""
+def coupling_tendons(
+    tendons: ET.Element, params: SnakeParams, N: int, actuation: str = "spatial"
+) -> None:
+    """The equal-joint coupling (coupling "equality"; classes ``even_slide``, ``even_hinge``,
+    :func:`coupling_gains`). "spatial": fixed tendons q_k - q_(k-1) (springlength 0) between
+    consecutive joints of each module. "fixed": one tendon per module and joint kind on the
+    sum of its joints, ``module{j}_slides`` and ``module{j}_hinges``, of stiffness -k_c / N,
+    with k_c on every joint (their classes, :func:`softsnake_mj.model.defaults.coupling_defaults`):
+    k_c / 2 sum q_k^2 - k_c / (2 N) (sum q_k)^2 = k_c / 2 sum (q_k - mean q)^2, the modal
+    coupling in 2 tendons a module instead of N (N - 1)."""
     for j in range(params.n_modules):
-        for k in range(j * N + 2, (j + 1) * N + 1):
+        joints = range(j * N + 1, (j + 1) * N + 1)
+        if actuation == "fixed":
+            for kind in ("slide", "hinge"):
+                attrs = {"name": f"module{j + 1}_{kind}s", "class": f"even_{kind}"}
+                ten = ET.SubElement(tendons, "fixed", attrs)
+                for k in joints:
+                    ET.SubElement(ten, "joint", joint=f"{kind}{k}", coef="1")
+            continue
+        for k in joints[1:]:
             for kind in ("slide", "hinge"):
                 attrs = {"name": f"even_{kind}{k}", "class": f"even_{kind}"}
                 ten = ET.SubElement(tendons, "fixed", attrs)
@@ -230,8 +256,10 @@ def robot_tree(
     root = ET.Element("mujoco", model=name)
     header(root, params, options, timestep, water.density if native is not None else None)
     top = chain_defaults(root, params, geo.N, marker_group, options.actuation, options.root)
+    fixed_act = options.actuation == "fixed"
     if options.coupling == "equality":
-        coupling_defaults(top, coupling_gains(params, geo.N, options.actuation), marker_group)
+        gains = coupling_gains(params, geo.N, options.actuation)
+        coupling_defaults(top, gains, marker_group, modal_n=geo.N if fixed_act else None)
     if native is not None:
         native_defaults(top, native[0])
     asset = ET.SubElement(root, "asset")
@@ -242,6 +270,6 @@ def robot_tree(
         points_plugin(root, base, geo, water)
     tendons = actuators(root, params, geo.N, options.actuation)
     if options.coupling == "equality":
-        coupling_tendons(tendons, params, geo.N)
+        coupling_tendons(tendons, params, geo.N, options.actuation)
     sensors(root, geo.n)
     return root

@@ -6,6 +6,7 @@ margins behind SAFETY and SAFETY_NATIVE are in ``docs/mujoco.md`` ("Time step an
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 
@@ -87,6 +88,15 @@ def _add_support(
     return stiff, damp
 
 
+def _dof_stiffness(model: mujoco.MjModel) -> np.ndarray:
+    """The joint springs per dof (nv,) (slides and hinges; the free joint has none)."""
+    out = np.zeros(model.nv)
+    one_dof = (int(mujoco.mjtJoint.mjJNT_SLIDE), int(mujoco.mjtJoint.mjJNT_HINGE))
+    for j in np.flatnonzero(np.isin(model.jnt_type, one_dof)):
+        out[model.jnt_dofadr[j]] = model.jnt_stiffness[j]
+    return out
+
+
 def _split_terms(
     model: mujoco.MjModel,
     params: SnakeParams,
@@ -104,6 +114,7 @@ def _split_terms(
     mujoco.mj_fullM(model, data, mass)
     jt = tendon_jacobian(model, data)
     k_t = jt.T @ (model.tendon_stiffness[:, None] * jt)
+    k_t[np.diag_indices(nv)] += _dof_stiffness(model)  # the modal coupling's joint springs
     d_t = jt.T @ (model.tendon_damping[:, None] * jt)
     zero = np.zeros((nv, nv))
     implicit_d = options.integrator in ("implicitfast", "implicit", "discrete")
@@ -184,6 +195,7 @@ def support_damping_rate(
     return float((kernel.weights[ring].sum(axis=0) * kernel.damping_rate).max())
 
 
+@functools.lru_cache(maxsize=128)  # a pure function of frozen inputs
 def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
     """The default step [s]: a safety fraction of :func:`stability_limit` (SAFETY, or
     SAFETY_NATIVE for the native water), at most (eta / K) / RELAXATION_STEPS (accuracy:
@@ -192,7 +204,10 @@ def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOption
     a floating step never needs the split of ``softsnake_mj.water.step``: the split is for a
     splash or a deep roll, and Python-free runs, which damp instead of splitting, then take
     the same steps as ``simulate``), rounded down to a divisor of 1/30 s so that the paper's
-    30 Hz outputs fall on steps. The law path (``MjcfOptions.law_path``) does not change it."""
+    30 Hz outputs fall on steps. The law path (``MjcfOptions.law_path``) does not change it.
+
+    Cached per (params, water, options): the linearisation and its bisection cost about as
+    much as a short run, and sweeps, envelopes and tests build the same model many times."""
     model = probe_model(params, water, options, 1e-3)
     mode = acting_water(water, options)
     step = (SAFETY_NATIVE if mode == "native" else SAFETY) * stability_limit(

@@ -85,8 +85,13 @@ class SkinKernel:
     def points(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Skin positions and velocities (R, n_sigma, 3) [m, m/s] (after mj_step1/mj_forward),
         compiled (:func:`softsnake_mj.water.skin_compiled.skin_points`)."""
+        return self.rings(data)[1:]
+
+    def rings(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Ring centres (R, 3), skin positions and velocities (R, n_sigma, 3) [m, m/s] in one
+        compiled pass (:func:`softsnake_mj.water.skin_compiled.skin_points`)."""
         rows = self.rows
-        _, pts, vel = skin_points(
+        return skin_points(
             data.xpos[rows],
             data.xanchor[self.hinge_ids],
             data.xmat[rows],
@@ -98,7 +103,6 @@ class SkinKernel:
             self.rcos[0],
             self.rsin[0],
         )
-        return pts, vel
 
     def points_numpy(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`points` in numpy (its oracle)."""
@@ -167,7 +171,14 @@ class SkinKernel:
         self, data: mujoco.MjData
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Positions, velocities, the law's forces (P, 3) and submerged mask (P,) at the state."""
-        pts, vel = self.points(data)
+        return self.sample_points(data)[1:]
+
+    def sample_points(
+        self, data: mujoco.MjData
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`ring_centres` (R, 3) and :meth:`point_forces`, from one pass over the rings
+        (a simulation's per-sample readout)."""
+        centres, pts, vel = self.rings(data)
         x, v = pts.reshape(-1, 3), vel.reshape(-1, 3)
         wet = self.law.forces(x, v)
-        return x, v, wet.force, wet.submerged
+        return centres, x, v, wet.force, wet.submerged

@@ -295,9 +295,15 @@ class HullKernel:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Skin positions, velocities, zero forces and the points below the surface (the
         reference's skin outputs under a slice law)."""
-        pts, vel = self.skin.points(data)
+        return self.sample_points(data)[1:]
+
+    def sample_points(
+        self, data: mujoco.MjData
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`ring_centres` (R, 3) and :meth:`point_forces` from one pass over the rings."""
+        centres, pts, vel = self.skin.rings(data)
         x, v = pts.reshape(-1, 3), vel.reshape(-1, 3)
-        return x, v, np.zeros_like(x), x[:, 2] < self.surface_z
+        return centres, x, v, np.zeros_like(x), x[:, 2] < self.surface_z
 
     def slice_outputs(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """The Trajectory's slice fields at the state (``custom_model.trajectory``)."""

@@ -47,6 +47,48 @@ def test_fixed_tendon_lengths_are_the_reference_extensions() -> None:
         np.testing.assert_allclose(reference_from_qpos(data.qpos, p, 5, "fixed"), q, atol=1e-12)
 
 
+@pytest.mark.parametrize("links", [5, 10, 20])
+def test_modal_coupling_makes_every_uneven_mode_equally_stiff(links: int) -> None:
+    """The coupling's stiffness on one module's joints of a kind (the joint springs plus the
+    sum tendon's -k_c / N J^T J, read from the compiled model) is k_c (I - 1 1^T / N): the
+    uniform mode (the module's own bend or extension, the actuators' business) has none and
+    every uneven mode has k_c (``coupling_gains``), the neighbour springs' stiffest mode.
+    Tolerance: the MJCF writes k_c and -k_c / N with 12 significant digits (``xmlfmt.num``), so
+    the uniform mode keeps up to N x 5e-13 k_c; the uneven modes are k_c to the same digits."""
+    from softsnake_mj.model import coupling_gains
+    from softsnake_mj.model.root import joint_addresses
+
+    p = SnakeParams()
+    model = compile_model(p, WaterParams(), MjcfOptions(links_per_module=links))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    gains = coupling_gains(p, links, "fixed")
+    slide_adr, hinge_adr = joint_addresses(p.n_modules * links, "middle")
+    qpos_to_dof = {int(model.jnt_qposadr[j]): int(model.jnt_dofadr[j]) for j in range(model.njnt)}
+    for kind, adr in (("slide", slide_adr), ("hinge", hinge_adr)):
+        k_c = gains[kind][0]
+        for j in range(p.n_modules):
+            dofs = [qpos_to_dof[int(a)] for a in adr[j * links : (j + 1) * links]]
+            tid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, f"module{j + 1}_{kind}s")
+            jac = _dense_tendon_row(model, data, tid)[dofs]
+            joints = [int(np.flatnonzero(model.jnt_dofadr == d)[0]) for d in dofs]
+            stiff = np.diag(model.jnt_stiffness[joints]) + model.tendon_stiffness[tid] * np.outer(
+                jac, jac
+            )
+            eig = np.linalg.eigvalsh(stiff)
+            np.testing.assert_allclose(eig[0], 0.0, atol=links * 5e-13 * k_c)
+            np.testing.assert_allclose(eig[1:], k_c, rtol=links * 5e-13)
+
+
+def _dense_tendon_row(model: mujoco.MjModel, data: mujoco.MjData, tid: int) -> np.ndarray:
+    """Fixed tendon ``tid``'s Jacobian row (nv,): its joints' coefficients (wrap_prm)."""
+    row = np.zeros(model.nv)
+    adr, num = model.tendon_adr[tid], model.tendon_num[tid]
+    for w in range(adr, adr + num):
+        row[model.jnt_dofadr[model.wrap_objid[w]]] += model.wrap_prm[w]
+    return row
+
+
 def test_fixed_actuators_rest_at_the_reference_bend() -> None:
     """Under constant pressures the tendon tension vanishes at l = k_p P / K, so the chain
     settles at the reference's bend and extension exactly (no chord error as spatial tendons)."""
@@ -139,8 +181,9 @@ def test_middle_root_gives_the_same_chain(actuation) -> None:
 def test_free_space_drift_targets(preset) -> None:
     """Issue 12's free-space targets over 10 s at the default options and the fast preset
     (the reference moves 0.02 mm): at most 2 mm with gait 1 faded in over 2 s, at most 20 mm
-    stepped on (measured at the defaults 0.5 and 4.0 mm; fast 1.0 and 8.8 mm; 17 and 131 mm
-    with the mechanism before issue 12)."""
+    stepped on (measured at the defaults 0.8 and 7.9 mm, 0.5 and 4.0 mm with the neighbour
+    coupling of before; fast 1.0 and 8.9 mm; 17 and 131 mm with the mechanism before issue
+    12)."""
     options = MjcfOptions.fast(water="none") if preset else MjcfOptions(water="none")
     assert free_drift(options, ramp_time=2.0, duration=10.0) <= 2e-3
     assert free_drift(options, ramp_time=0.0, duration=10.0) <= 20e-3

@@ -191,24 +191,31 @@ def test_gaits_stay_finite(water: str) -> None:
 
 
 def test_divergence_names_the_time() -> None:
-    """Undamped (eta = 0), every tendon spring is explicit and the step limit is the stiffest
-    mode's 2 / omega (0.11 ms here, from the equal-joint couplings); at 3 times it the run
-    blows up within milliseconds, and SimulationError must name the simulated time."""
+    """Undamped (eta = 0), every spring is explicit and the step limit is the stiffest mode's
+    2 / omega (0.09 ms here, the equal-joint coupling's uneven modes); at 3 times it those
+    modes grow 34-fold a step, and SimulationError must name the simulated time: the end of
+    the output interval in which the state left its bounds (the check runs per output, 30 Hz).
+    Constant pressures load a module's joints evenly, so only round-off seeds the uneven modes
+    (measured: caught at 5/30 s)."""
     p, w, o = SnakeParams(damping=0.0, gravity=0.0), WaterParams(model="none"), MjcfOptions()
     model = probe_model(p, w, o, 1e-3)
     dt = 3.0 * stability_limit(model, p, w, o)
     sc = Scenario("diverge", p, w, Gait.constant((2.0, 1.0) * p.n_modules), 1.0)
     with pytest.raises(SimulationError, match=r"t = \d") as info:
         simulate(sc, MjcfOptions(timestep=dt))
-    assert 0.0 < info.value.t < 0.1
+    t = info.value.t
+    assert 0.0 < t < sc.duration
+    rate = sc.output_rate  # an output time, on the step nearest to it
+    assert abs(t - round(t * rate) / rate) <= dt
 
 
 def test_equality_coupling_keeps_modules_even() -> None:
     """During gait 1, once the start's violent joint rates have decayed (from 0.5 s), the
-    equal-joint couplings hold each module's hinges within 1 % of the largest hinge angle
-    (measured 0.4 %, 0.26 % from 1 s on; 9 % in the first 0.25 s at 10 links) and its slides
-    within 10 um; "free" coupling has no stiffness against zigzag and spreads far wider
-    (measured 10 %), which is what the coupling is for."""
+    modal coupling holds each module's hinges within 0.1 % of the largest hinge angle
+    (measured 0.008 %, 0.0035 % from 1 s on; 0.23 % in the first 0.25 s at 10 links, where
+    the neighbour coupling of before left 9 % and 0.4 % after 0.5 s) and its slides within
+    1 um (measured 0.03 um); "free" coupling has no stiffness against uneven bending and
+    spreads a thousand times wider (measured 10 %), which is what the coupling is for."""
     spreads = {}
     for coupling in ("equality", "free"):
         snake = SnakeModel.build(scenarios.gait1(duration=2.0), MjcfOptions(coupling=coupling))
@@ -229,8 +236,8 @@ def test_equality_coupling_keeps_modules_even() -> None:
             largest = max(largest, np.abs(th).max())
         spreads[coupling] = (hinge, slide, largest)
     hinge, slide, largest = spreads["equality"]
-    assert hinge < 0.01 * largest and slide < 1e-5
-    assert spreads["free"][0] > 10 * hinge
+    assert hinge < 1e-3 * largest and slide < 1e-6
+    assert spreads["free"][0] > 100 * hinge
 
 
 def test_points_drop_lands_without_a_numerical_bounce() -> None:

@@ -87,18 +87,20 @@ def test_posing_a_reference_trajectory_matches_its_skin(reference):
 
 def test_posing_a_mujoco_trajectory_reproduces_its_skin(mujoco_traj):
     """Posed with its own links and coordinate map (equal joints per module), a MuJoCo
-    trajectory differs from its chain only where the coupling tendons let a module's joints
-    differ. The gait starts with a pressure step that makes them uneven (at the default 10
-    links with fixed actuators, measured 4.9 mm at t = 1/30 s); the coupling's zigzag mode
-    then decays (the joints' damping; measured e-fold ~0.5 s: 0.39 mm at 0.5 s, 0.14 mm at
-    1 s, 0.05 mm at 1.5 s), steadily."""
+    trajectory differs from its chain only where the coupling lets a module's joints differ:
+    by the uneven load over the modal coupling's stiffness k_c (every uneven mode of a module
+    at k_c), largest in the stepped-on start's lunge (measured 0.26 mm at t = 1/30 s, where
+    the neighbour coupling of before, whose smooth uneven mode is ~pi^2 / N^2 as stiff, left
+    4.9 mm). Bounds: 0.5 mm (4 % of the radius) in the start; once its joint rates have
+    decayed (0.3 s) what is left follows the gait's loads: below 0.05 mm, halved by 1 s,
+    below 10 um at 1.5 s (measured 11, 2.7 and 1.3 um)."""
     skin, bb = _posed_skin(mujoco_traj, mujoco_traj.metadata["solver"]["links_per_module"])
     t = mujoco_traj.t
     assert skin[0] < 1e-9  # the straight start is exact
-    assert skin.max() < 6e-3 and bb.max() < 6e-3
-    late = skin[t >= 0.1]
-    assert np.all(np.diff(late) < 0)  # decays, never rebuilt
-    assert skin[t >= 1.0][0] < skin[t >= 0.5][0] / 2 and skin[-1] < 1e-4
+    assert skin.max() < 5e-4 and bb.max() < 5e-4
+    after = skin[t >= 0.3 - 1e-9]
+    assert after.max() < 5e-5
+    assert skin[t >= 1.0][0] < after[0] / 2 and skin[-1] < 1e-5
 
 
 def test_a_short_video_has_fps_times_duration_frames_that_show_the_snake(reference, tmp_path):
