@@ -121,7 +121,7 @@ class SnakeModel:
             mujoco.mj_kinematics(m, d)
             mujoco.mj_comPos(m, d)
             mujoco.mj_comVel(m, d)
-        centres, x, v, force, sub = self.kernel.sample_points(d)
+        centres, x, v, force, sub = self.kernel.sample_points(d, law=self.readout is None)
         if self.readout is not None:
             force = self.readout.forces(m, d)
         elif self.water == "none":

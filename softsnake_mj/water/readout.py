@@ -8,6 +8,8 @@ import math
 import mujoco
 import numpy as np
 
+from custom_model.conventions import cross
+
 from ..model.geometry import ChainGeometry
 from ..model.native import NativeLayout
 
@@ -25,27 +27,33 @@ class NativeReadout:
         layout = NativeLayout.of(geometry)
         n_pts = geometry.ring_body.size * geometry.sigma.size
         obj = mujoco.mjtObj.mjOBJ_GEOM
-        self.share = np.zeros((model.ngeom, n_pts))
+        # Every point stands in one support sphere (its body's sphere of its row) and at most
+        # one drag sphere (its body's, on the keel rows), with the share 1 / (points of that
+        # sphere): the per-sphere forces are gathered onto the points.
+        self.ngeom = model.ngeom
+        self.point_geom = np.zeros(n_pts, dtype=int)  # a support sphere (or 0: no share)
+        self.point_share = np.zeros(n_pts)
         for k, groups in layout.support.items():
             for row, pts in groups:
                 gid = mujoco.mj_name2id(model, obj, f"support{k}_{row}")
                 if gid >= 0:
-                    self.share[gid, pts] = 1.0 / pts.size
-        geoms, gains, shares = [], [], []
+                    self.point_geom[pts] = gid
+                    self.point_share[pts] = 1.0 / pts.size
+        geoms, gains = [], []
+        self.point_drag = np.zeros(n_pts, dtype=int)  # index into the drag spheres
+        self.point_drag_share = np.zeros(n_pts)
         for k, pts in layout.drag.items():
             gid = mujoco.mj_name2id(model, obj, f"drag{k}")
             if gid >= 0:
                 a = model.geom_size[gid, 0]
+                self.point_drag[pts] = len(geoms)
+                self.point_drag_share[pts] = 1.0 / pts.size
                 geoms.append(gid)
                 gains.append(model.opt.density * model.geom_fluid[gid, 1] * math.pi * a * a)
-                row = np.zeros(n_pts)
-                row[pts] = 1.0 / pts.size
-                shares.append(row)
         self.drag_geom = np.array(geoms, dtype=int)
         self.drag_body = model.geom_bodyid[self.drag_geom]
         self.drag_root = model.body_rootid[self.drag_body]
         self.drag_gain = np.array(gains)
-        self.drag_share = np.array(shares).reshape(len(geoms), n_pts)
 
     def forces(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
         """Per-point native force (P, 3) [N] at the state (after ``mj_forward``).
@@ -55,7 +63,7 @@ class NativeReadout:
         -gain |v| v at its centre, v from the body's com-based velocity (cvel).
         """
         d = data
-        out = np.zeros((self.share.shape[1], 3))
+        out = np.zeros((self.point_geom.size, 3))
         n = d.ncon
         if n:
             con = d.contact
@@ -67,11 +75,14 @@ class NativeReadout:
                     world[i] = con.frame[i].reshape(3, 3).T @ c6[:3]
             else:
                 world = con.frame[:n, 0:3] * d.efc_force[con.efc_address[:n]][:, None]
-            out += self.share[con.geom2[:n]].T @ world - self.share[con.geom1[:n]].T @ world
+            on_geom = np.zeros((self.ngeom, 3))
+            np.add.at(on_geom, con.geom2[:n], world)
+            np.subtract.at(on_geom, con.geom1[:n], world)
+            out += on_geom[self.point_geom] * self.point_share[:, None]
         if self.drag_geom.size:
             cvel = d.cvel[self.drag_body]
             rel = d.geom_xpos[self.drag_geom] - d.subtree_com[self.drag_root]
-            v = cvel[:, 3:] + np.cross(cvel[:, :3], rel)
+            v = cvel[:, 3:] + cross(cvel[:, :3], rel)
             force = -(self.drag_gain * np.sqrt(np.einsum("ij,ij->i", v, v)))[:, None] * v
-            out += self.drag_share.T @ force
+            out += force[self.point_drag] * self.point_drag_share[:, None]
         return out

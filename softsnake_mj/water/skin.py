@@ -174,11 +174,14 @@ class SkinKernel:
         return self.sample_points(data)[1:]
 
     def sample_points(
-        self, data: mujoco.MjData
+        self, data: mujoco.MjData, law: bool = True
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`ring_centres` (R, 3) and :meth:`point_forces`, from one pass over the rings
-        (a simulation's per-sample readout)."""
+        (a simulation's per-sample readout); ``law`` False: zero forces (where another
+        readout gives them, the native water's) and the points below the surface."""
         centres, pts, vel = self.rings(data)
         x, v = pts.reshape(-1, 3), vel.reshape(-1, 3)
+        if not law:
+            return centres, x, v, np.zeros_like(x), x[:, 2] < self.surface_z
         wet = self.law.forces(x, v)
         return centres, x, v, wet.force, wet.submerged

@@ -298,9 +298,10 @@ class HullKernel:
         return self.sample_points(data)[1:]
 
     def sample_points(
-        self, data: mujoco.MjData
+        self, data: mujoco.MjData, law: bool = True
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """:meth:`ring_centres` (R, 3) and :meth:`point_forces` from one pass over the rings."""
+        """:meth:`ring_centres` (R, 3) and :meth:`point_forces` from one pass over the rings
+        (``law`` is :meth:`SkinKernel.sample_points`'; the skin carries no law here)."""
         centres, pts, vel = self.skin.rings(data)
         x, v = pts.reshape(-1, 3), vel.reshape(-1, 3)
         return centres, x, v, np.zeros_like(x), x[:, 2] < self.surface_z
