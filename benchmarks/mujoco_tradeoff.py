@@ -15,6 +15,7 @@ with ``--only`` to print chosen rows only (their numbers are the row indices).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 import time
@@ -46,7 +47,8 @@ CONFIGS: list[tuple[str, dict]] = [
     ("8 links derived +tr middle", dict(MID, links_per_module=8, transient_substeps=16)),
     ("10 links 1/300 +tr middle", dict(MID, timestep=1 / 300, links_per_module=10)),
     ("10 links derived +tr middle (default)", {}),
-    ("10 links 1/960 +tr8 middle (accurate)", dict(MID, timestep=1 / 960, links_per_module=10)),
+    ("10 links 1/960 middle", dict(MID, timestep=1 / 960, links_per_module=10)),
+    ("accurate()", dataclasses.asdict(MjcfOptions.accurate())),
     ("native before", dict(BEFORE, water="native")),
     ("native 5 links", dict(water="native", links_per_module=5)),
     ("native (default)", dict(water="native")),

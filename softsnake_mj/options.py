@@ -82,6 +82,12 @@ class MjcfOptions:
             ``docs/mujoco.md``, "Momentum") or "tail" (link0, the reference's base). The
             reference coordinates are the same either way
             (:func:`softsnake_mj.model.qpos_from_reference`'s ``root``).
+        coupling_stiffness: multiplier of the equal-joint coupling's stiffness
+            (:func:`softsnake_mj.model.coupling_gains`), in (0, 100]. Stiffer holds the
+            modules closer to the reference's constant curvature where a stepped-on start
+            loads them unevenly, and lowers the explicit stability limit in proportion
+            (the derived step follows; ``accurate()`` uses 4, ``docs/mujoco.md``,
+            "Coupling").
     """
 
     links_per_module: int = DEFAULT_LINKS
@@ -95,6 +101,7 @@ class MjcfOptions:
     transient_substeps: int = 16
     transient_time: float = 0.25
     root: str = DEFAULT_ROOT
+    coupling_stiffness: float = 1.0
 
     @classmethod
     def fast(cls, **overrides: object) -> MjcfOptions:
@@ -107,13 +114,16 @@ class MjcfOptions:
 
     @classmethod
     def accurate(cls, **overrides: object) -> MjcfOptions:
-        """The accurate end: the default mechanism and 10 links at 1/960 s with the start
-        refined 8x, at about half the defaults' speed: what is left of the step's error
-        (with the modal coupling a small share of the paths' at the defaults; the table in
-        ``docs/validation.md``, "Accuracy against speed"). ``overrides`` replace single
-        fields."""
+        """The accurate end: the default mechanism and 10 links with the coupling 4 times
+        stiffer at the step derived for it (1/990 s) and the start refined 8x, at about half
+        the defaults' speed: the coupling's give in a stepped-on start is what is left of
+        the paths' error at the defaults (the table in ``docs/validation.md``, "Accuracy
+        against speed"). ``overrides`` replace single fields."""
         return cls(
-            **{**dict(links_per_module=10, timestep=1 / 960, transient_substeps=8), **overrides}
+            **{
+                **dict(links_per_module=10, coupling_stiffness=4.0, transient_substeps=8),
+                **overrides,
+            }
         )
 
     @classmethod
@@ -165,6 +175,10 @@ class MjcfOptions:
         tt = self.transient_time
         if isinstance(tt, bool) or not isinstance(tt, (int, float)) or not 0.0 <= tt <= 10.0:
             raise ValueError(f"MjcfOptions.transient_time must be in [0, 10] s, got {tt!r}")
+        cs = self.coupling_stiffness
+        ok = isinstance(cs, (int, float)) and not isinstance(cs, bool) and math.isfinite(cs)
+        if not ok or not 0.0 < cs <= 100.0:
+            raise ValueError(f"MjcfOptions.coupling_stiffness must be in (0, 100], got {cs!r}")
         if self.native is not None and not isinstance(self.native, NativeCoefficients):
             raise ValueError(
                 "MjcfOptions.native must be None or a NativeCoefficients, "

@@ -27,13 +27,19 @@ from .xmlfmt import num, quat, vec
 
 COUPLING_FACTOR = 100.0  # equal-joint coupling stiffness / actuator stiffness on a joint
 FIXED_COUPLING_FACTOR = 0.3  # its reduction under "fixed" actuation (explicit stability)
+# The modal coupling's k_c per link per actuator stiffness on a joint: the neighbour springs'
+# stiffest mode at 10 links, 2 (1 + cos(pi / 10)) FIXED_COUPLING_FACTOR COUPLING_FACTOR, over 10.
+MODAL_COUPLING_PER_LINK = (
+    FIXED_COUPLING_FACTOR * COUPLING_FACTOR * 2 * (1 + math.cos(math.pi / 10)) / 10
+)
 
 
 def coupling_gains(
-    params: SnakeParams, N: int, actuation: str = "spatial"
+    params: SnakeParams, N: int, actuation: str = "spatial", scale: float = 1.0
 ) -> dict[str, tuple[float, float]]:
     """Stiffness and damping of the equal-joint coupling per joint kind, "slide" [N/m,
-    N s/m] and "hinge" [N m/rad, N m s/rad].
+    N s/m] and "hinge" [N m/rad, N m s/rad], both times ``scale``
+    (``MjcfOptions.coupling_stiffness``).
 
     "spatial" (the legacy mechanism): the neighbour tendons q_k - q_(k-1), COUPLING_FACTOR
     times what the two actuators put on one joint (2 K, 2 K r^2), with the actuators'
@@ -42,21 +48,22 @@ def coupling_gains(
     "fixed": the modal coupling, the energy k_c / 2 sum_k (q_k - mean q)^2 over each
     module's joints of a kind, which puts every non-uniform mode of a module at the same
     stiffness k_c (neighbour springs k leave the smooth ones at ~k pi^2 / N^2, and a
-    stepped-on start then bends the modules unevenly: ``docs/mujoco.md``, "Coupling"). k_c
-    is the neighbour springs' stiffest mode, 2 (1 + cos(pi / N)) k with
-    k = FIXED_COUPLING_FACTOR COUPLING_FACTOR (2 K, 2 K r^2), so the explicit stability limit
-    is the one of before (h^2 k_c < 2 m + h d on a joint, ``docs/mujoco.md``, "Fixed
-    actuators"); undamped: the joints' own damping (2 eta N per joint, implicit under every
-    integrator) damps the non-uniform modes.
+    stepped-on start then bends the modules unevenly: ``docs/mujoco.md``, "Coupling").
+    k_c = MODAL_COUPLING_PER_LINK N (2 K, 2 K r^2) grows with N as a discretised beam's
+    segment stiffness EI / l does: a joint's uneven load is O(1) while its angle is phi / N,
+    so a k_c independent of N would let a finer chain bend relatively more unevenly. At
+    10 links k_c is the stiffest mode of the neighbour springs it replaced; the joints'
+    damping (2 eta N per joint, implicit under every integrator) grows with N too, so the
+    explicit stability limit h^2 k_c < 2 m + h d (``docs/mujoco.md``, "Fixed actuators") is
+    about the same at every N. Undamped: the joints' damping damps the non-uniform modes.
 
     Why not MuJoCo equality constraints: ``docs/mujoco.md`` ("Coupling").
     """
     if actuation == "fixed":
-        factor = FIXED_COUPLING_FACTOR * COUPLING_FACTOR * 2 * (1 + math.cos(math.pi / N))
-        k_slide = factor * 2 * params.stiffness
+        k_slide = scale * MODAL_COUPLING_PER_LINK * N * 2 * params.stiffness
         return {"slide": (k_slide, 0.0), "hinge": (k_slide * params.radius**2, 0.0)}
-    k_slide = COUPLING_FACTOR * 2 * params.stiffness
-    k_hinge = COUPLING_FACTOR * 2 * params.stiffness * params.radius**2
+    k_slide = scale * COUPLING_FACTOR * 2 * params.stiffness
+    k_hinge = k_slide * params.radius**2
     ratio = params.damping / params.stiffness
     return {"slide": (k_slide, k_slide * ratio), "hinge": (k_hinge, k_hinge * ratio)}
 
@@ -258,7 +265,7 @@ def robot_tree(
     top = chain_defaults(root, params, geo.N, marker_group, options.actuation, options.root)
     fixed_act = options.actuation == "fixed"
     if options.coupling == "equality":
-        gains = coupling_gains(params, geo.N, options.actuation)
+        gains = coupling_gains(params, geo.N, options.actuation, options.coupling_stiffness)
         coupling_defaults(top, gains, marker_group, modal_n=geo.N if fixed_act else None)
     if native is not None:
         native_defaults(top, native[0])

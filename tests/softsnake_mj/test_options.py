@@ -22,6 +22,9 @@ from softsnake_mj import MjcfOptions
         ({"transient_substeps": 0}, "transient_substeps"),
         ({"transient_substeps": 2.0}, "transient_substeps"),
         ({"transient_time": -0.1}, "transient_time"),
+        ({"coupling_stiffness": 0.0}, "coupling_stiffness"),
+        ({"coupling_stiffness": float("inf")}, "coupling_stiffness"),
+        ({"coupling_stiffness": True}, "coupling_stiffness"),
     ],
 )
 def test_invalid_values_name_the_field(kwargs: dict, field: str) -> None:
@@ -35,9 +38,15 @@ def test_valid_extremes() -> None:
 
 
 def test_option_sets_are_valid_and_take_overrides() -> None:
+    from custom_model import SnakeParams, WaterParams
+    from softsnake_mj.model import derive_timestep
+
     fast, accurate = MjcfOptions.fast(), MjcfOptions.accurate()
     assert fast.links_per_module < accurate.links_per_module
-    assert accurate.timestep < fast.timestep
+    assert accurate.coupling_stiffness > MjcfOptions().coupling_stiffness
+    # the stiffer coupling lowers the stability limit: the derived step follows it down
+    p, w = SnakeParams(), WaterParams()
+    assert derive_timestep(p, w, accurate) < derive_timestep(p, w, MjcfOptions()) < fast.timestep
     assert MjcfOptions.fast(water="native").water == "native"
     with pytest.raises(ValueError, match="MjcfOptions.root"):
         MjcfOptions.fast(root="head")
