@@ -111,7 +111,7 @@ class SnakeModel:
         After ``mj_step`` the state has advanced past mjData's derived arrays: the skin and
         slice outputs need only the link poses, the subtree centre of mass and the links'
         velocities, so the points and volume laws recompute just those (mj_kinematics,
-        mj_comPos, mj_comVel: a third of ``mj_fwdPosition`` + ``mj_fwdVelocity``); the native
+        mj_comPos, mj_comVel, not all of ``mj_fwdPosition`` + ``mj_fwdVelocity``); the native
         readout reads contact forces and needs the whole ``mj_forward``.
         """
         m, d, s = self.model, self.data, self.scenario
