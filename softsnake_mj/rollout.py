@@ -130,7 +130,7 @@ def _batched(
     if not n_fine:
         return mj_rollout.rollout(models, datas, init, ctrl)[0]
     n = snakes[0].options.transient_substeps
-    fine_ctrl = np.stack([s.controls(np.arange(n_fine * n) / n * dt) for s in snakes])
+    fine_ctrl = np.stack([s.controls(s.substep_times(0, n_fine)) for s in snakes])
     fine_models = [copy.copy(m) for m in models]
     for m in fine_models:
         m.opt.timestep = dt / n

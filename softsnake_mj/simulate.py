@@ -167,6 +167,13 @@ class SnakeModel:
             return 0
         return math.ceil(o.transient_time / self.model.opt.timestep - 1e-9)
 
+    def substep_times(self, first: int, count: int) -> np.ndarray:
+        """The substeps' own times [s] of steps first .. first + count - 1 of the refined start
+        (``transient_substeps`` n per step of dt): (first + i / n) dt, i < count n; the one
+        rule of ``run_steps``, ``softsnake_mj.rollout`` and the Warp batches."""
+        n = self.options.transient_substeps
+        return (first + np.arange(count * n) / n) * self.model.opt.timestep
+
     def run_steps(self, ctrl: np.ndarray, first: int) -> None:
         """Steps first .. first + len(ctrl) - 1 with their pressures ``ctrl``: those of the
         start's transient (:meth:`transient_steps`) as ``transient_substeps`` substeps of
@@ -175,7 +182,7 @@ class SnakeModel:
         n_fine = max(0, min(self.transient_steps() - first, len(ctrl)))
         if n_fine:
             n = self.options.transient_substeps
-            times = (first + np.arange(n_fine * n) / n) * dt
+            times = self.substep_times(first, n_fine)
             self.model.opt.timestep = dt / n
             try:
                 self.advance(self.controls(times), first * dt)

@@ -283,7 +283,7 @@ class _RefinedStart:
         self.dt = snake.model.opt.timestep
         self.n = snake.options.transient_substeps
         self.n_fine = min(snake.transient_steps(), n_steps)
-        times = np.arange(self.n_fine * self.n) / self.n * self.dt
+        times = snake.substep_times(0, self.n_fine)
         self.fine = np.stack(
             [gait_controls(sc, np.minimum(times, sc.duration)) for sc in batch], axis=1
         )
