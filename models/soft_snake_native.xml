@@ -37,10 +37,11 @@
       <tendon stiffness="-6.9506388393" damping="0" springlength="0" />
     </default>
     <default class="support">
-      <geom type="sphere" contype="0" mass="0" size="0.0005" conaffinity="1" condim="1" group="4" solimp="0.01 0.01 0.001 0.5 2" />
+      <site size="0.0005" group="4" rgba="0.2 0.6 1 1" />
+      <general gainprm="0" biastype="affine" forcelimited="true" forcerange="0 1000000000" ctrllimited="false" group="4" />
     </default>
     <default class="drag">
-      <geom type="sphere" contype="0" mass="0" size="0.001" conaffinity="0" group="5" fluidshape="ellipsoid" />
+      <geom type="sphere" contype="0" conaffinity="0" mass="0" size="0.001" group="5" fluidshape="ellipsoid" />
     </default>
   </default>
   <asset>
@@ -63,16 +64,8 @@
       <site name="skin157" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
       <site name="skin158" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
       <site name="skin159" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-      <geom name="support15_0" class="support" pos="0.0125 0 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5103.64872537 -51.0364872537" />
-      <geom name="support15_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5103.64872537 -51.0364872537" />
+      <site name="support15_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+      <site name="support15_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
       <geom name="drag15" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
       <body name="link14" pos="0 0 -0.015">
         <joint name="hinge15" class="hinge_rev" />
@@ -91,16 +84,8 @@
         <site name="skin147" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
         <site name="skin148" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
         <site name="skin149" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-        <geom name="support14_0" class="support" pos="0.0125 0 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_1" class="support" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_2" class="support" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_3" class="support" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_4" class="support" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_5" class="support" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_6" class="support" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support14_9" class="support" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5105.11200481 -51.0511200481" />
+        <site name="support14_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+        <site name="support14_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
         <geom name="drag14" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
         <body name="link13" pos="0 0 -0.015">
           <joint name="hinge14" class="hinge_rev" />
@@ -119,16 +104,8 @@
           <site name="skin137" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
           <site name="skin138" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
           <site name="skin139" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-          <geom name="support13_0" class="support" pos="0.0125 0 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support13_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <site name="support13_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+          <site name="support13_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
           <geom name="drag13" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
           <body name="link12" pos="0 0 -0.015">
             <joint name="hinge13" class="hinge_rev" />
@@ -147,16 +124,8 @@
             <site name="skin127" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
             <site name="skin128" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
             <site name="skin129" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-            <geom name="support12_0" class="support" pos="0.0125 0 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_1" class="support" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_2" class="support" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_3" class="support" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_4" class="support" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_5" class="support" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_6" class="support" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support12_9" class="support" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" solref="-5116.81824038 -51.1681824038" />
+            <site name="support12_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+            <site name="support12_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
             <geom name="drag12" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
             <body name="link11" pos="0 0 -0.015">
               <joint name="hinge12" class="hinge_rev" />
@@ -175,16 +144,8 @@
               <site name="skin117" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
               <site name="skin118" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
               <site name="skin119" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-              <geom name="support11_0" class="support" pos="0.0125 0 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support11_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <site name="support11_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+              <site name="support11_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
               <geom name="drag11" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
               <body name="link10" pos="0 0 -0.015">
                 <joint name="hinge11" class="hinge_rev" />
@@ -203,16 +164,8 @@
                 <site name="skin107" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                 <site name="skin108" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                 <site name="skin109" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                <geom name="support10_0" class="support" pos="0.0125 0 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support10_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <site name="support10_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                <site name="support10_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                 <geom name="drag10" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                 <body name="link9" pos="0 0 -0.015">
                   <joint name="hinge10" class="hinge_rev" />
@@ -231,16 +184,8 @@
                   <site name="skin97" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                   <site name="skin98" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                   <site name="skin99" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                  <geom name="support9_0" class="support" pos="0.0125 0 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support9_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <site name="support9_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                  <site name="support9_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                   <geom name="drag9" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                   <body name="link8" pos="0 0 -0.015">
                     <joint name="hinge9" class="hinge_rev" />
@@ -259,16 +204,8 @@
                     <site name="skin87" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                     <site name="skin88" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                     <site name="skin89" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                    <geom name="support8_0" class="support" pos="0.0125 0 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support8_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <site name="support8_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                    <site name="support8_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                     <geom name="drag8" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                     <body name="link7" pos="0 0 -0.015">
                       <joint name="hinge8" class="hinge_rev" />
@@ -287,16 +224,8 @@
                       <site name="skin77" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                       <site name="skin78" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                       <site name="skin79" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-                      <geom name="support7_0" class="support" pos="0.0125 0 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_1" class="support" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_2" class="support" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_3" class="support" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_4" class="support" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_5" class="support" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_6" class="support" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support7_9" class="support" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5197.29860989 -51.9729860989" />
+                      <site name="support7_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                      <site name="support7_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                       <geom name="drag7" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
                       <body name="link6" pos="0 0 -0.015">
                         <joint name="hinge7" class="hinge_rev" />
@@ -315,16 +244,8 @@
                         <site name="skin67" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                         <site name="skin68" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                         <site name="skin69" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-                        <geom name="support6_0" class="support" pos="0.0125 0 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_1" class="support" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_2" class="support" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_3" class="support" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_4" class="support" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_5" class="support" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_6" class="support" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support6_9" class="support" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" solref="-5222.17436047 -52.2217436047" />
+                        <site name="support6_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                        <site name="support6_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                         <geom name="drag6" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
                         <body name="link5" pos="0 0 -0.015">
                           <joint name="hinge6" class="hinge_rev" />
@@ -343,16 +264,8 @@
                           <site name="skin57" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                           <site name="skin58" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                           <site name="skin59" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                          <geom name="support5_0" class="support" pos="0.0125 0 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support5_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <site name="support5_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                          <site name="support5_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                           <geom name="drag5" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                           <body name="link4" pos="0 0 -0.015">
                             <joint name="hinge5" class="hinge_rev" />
@@ -371,16 +284,8 @@
                             <site name="skin47" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                             <site name="skin48" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                             <site name="skin49" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                            <geom name="support4_0" class="support" pos="0.0125 0 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5280.7055383 -52.807055383" />
-                            <geom name="support4_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5280.7055383 -52.807055383" />
+                            <site name="support4_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                            <site name="support4_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                             <geom name="drag4" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                             <body name="link3" pos="0 0 -0.015">
                               <joint name="hinge4" class="hinge_rev" />
@@ -399,16 +304,8 @@
                               <site name="skin37" class="skin" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" />
                               <site name="skin38" class="skin" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" />
                               <site name="skin39" class="skin" pos="0.0101127124297 -0.00734731565366 6.66133814775e-18" />
-                              <geom name="support3_0" class="support" pos="0.0125 0 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_1" class="support" pos="0.0101127124297 0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_2" class="support" pos="0.00386271242969 0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_3" class="support" pos="-0.00386271242969 0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_4" class="support" pos="-0.0101127124297 0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_5" class="support" pos="-0.0125 1.53080849893e-18 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_6" class="support" pos="-0.0101127124297 -0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_7" class="support" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_8" class="support" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
-                              <geom name="support3_9" class="support" pos="0.0101127124297 -0.00734731565366 6.66133814775e-18" solref="-5314.36097647 -53.1436097647" />
+                              <site name="support3_7" class="support" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" />
+                              <site name="support3_8" class="support" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" />
                               <geom name="drag3" class="drag" pos="-1.95156391047e-18 -0.0118882064537 6.66133814775e-18" fluidcoef="31.8309886184 0 0 0 0" />
                               <body name="link2" pos="0 0 -0.015">
                                 <joint name="hinge3" class="hinge_rev" />
@@ -427,16 +324,8 @@
                                 <site name="skin27" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                                 <site name="skin28" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                                 <site name="skin29" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                <geom name="support2_0" class="support" pos="0.0125 0 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5350.97659752 -53.5097659752" />
-                                <geom name="support2_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5350.97659752 -53.5097659752" />
+                                <site name="support2_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                                <site name="support2_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                                 <geom name="drag2" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                 <body name="link1" pos="0 0 -0.015">
                                   <joint name="hinge2" class="hinge_rev" />
@@ -455,16 +344,8 @@
                                   <site name="skin17" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                                   <site name="skin18" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                                   <site name="skin19" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                  <geom name="support1_0" class="support" pos="0.0125 0 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5494.13979854 -54.9413979854" />
-                                  <geom name="support1_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5494.13979854 -54.9413979854" />
+                                  <site name="support1_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                                  <site name="support1_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                                   <geom name="drag1" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                   <body name="link0" pos="0 0 -0.015">
                                     <joint name="hinge1" class="hinge_rev" />
@@ -483,16 +364,8 @@
                                     <site name="skin7" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                                     <site name="skin8" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                                     <site name="skin9" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                    <geom name="support0_0" class="support" pos="0.0125 0 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-10786.8274864 -107.868274864" />
-                                    <geom name="support0_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-10786.8274864 -107.868274864" />
+                                    <site name="support0_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                                    <site name="support0_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                                     <geom name="drag0" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                   </body>
                                 </body>
@@ -526,16 +399,8 @@
         <site name="skin167" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
         <site name="skin168" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
         <site name="skin169" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-        <geom name="support16_0" class="support" pos="0.0125 0 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5105.11200481 -51.0511200481" />
-        <geom name="support16_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5105.11200481 -51.0511200481" />
+        <site name="support16_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+        <site name="support16_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
         <geom name="drag16" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
         <body name="link17" pos="0 0 0.015">
           <joint name="slide17" class="slide" />
@@ -554,16 +419,8 @@
           <site name="skin177" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
           <site name="skin178" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
           <site name="skin179" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-          <geom name="support17_0" class="support" pos="0.0125 0 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5109.50184315 -51.0950184315" />
-          <geom name="support17_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5109.50184315 -51.0950184315" />
+          <site name="support17_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+          <site name="support17_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
           <geom name="drag17" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
           <body name="link18" pos="0 0 0.015">
             <joint name="slide18" class="slide" />
@@ -582,16 +439,8 @@
             <site name="skin187" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
             <site name="skin188" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
             <site name="skin189" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-            <geom name="support18_0" class="support" pos="0.0125 0 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5116.81824038 -51.1681824038" />
-            <geom name="support18_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5116.81824038 -51.1681824038" />
+            <site name="support18_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+            <site name="support18_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
             <geom name="drag18" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
             <body name="link19" pos="0 0 0.015">
               <joint name="slide19" class="slide" />
@@ -610,16 +459,8 @@
               <site name="skin197" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
               <site name="skin198" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
               <site name="skin199" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-              <geom name="support19_0" class="support" pos="0.0125 0 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5127.0611965 -51.270611965" />
-              <geom name="support19_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5127.0611965 -51.270611965" />
+              <site name="support19_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+              <site name="support19_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
               <geom name="drag19" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
               <body name="link20" pos="0 0 0.015">
                 <joint name="slide20" class="slide" />
@@ -638,16 +479,8 @@
                 <site name="skin207" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                 <site name="skin208" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                 <site name="skin209" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                <geom name="support20_0" class="support" pos="0.0125 0 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5140.23071151 -51.4023071151" />
-                <geom name="support20_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5140.23071151 -51.4023071151" />
+                <site name="support20_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                <site name="support20_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                 <geom name="drag20" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                 <body name="link21" pos="0 0 0.015">
                   <joint name="slide21" class="slide" />
@@ -666,16 +499,8 @@
                   <site name="skin217" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                   <site name="skin218" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                   <site name="skin219" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                  <geom name="support21_0" class="support" pos="0.0125 0 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5156.32678541 -51.5632678541" />
-                  <geom name="support21_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5156.32678541 -51.5632678541" />
+                  <site name="support21_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                  <site name="support21_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                   <geom name="drag21" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                   <body name="link22" pos="0 0 0.015">
                     <joint name="slide22" class="slide" />
@@ -694,16 +519,8 @@
                     <site name="skin227" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                     <site name="skin228" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                     <site name="skin229" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                    <geom name="support22_0" class="support" pos="0.0125 0 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5175.34941821 -51.7534941821" />
-                    <geom name="support22_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5175.34941821 -51.7534941821" />
+                    <site name="support22_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                    <site name="support22_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                     <geom name="drag22" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                     <body name="link23" pos="0 0 0.015">
                       <joint name="slide23" class="slide" />
@@ -722,16 +539,8 @@
                       <site name="skin237" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                       <site name="skin238" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                       <site name="skin239" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                      <geom name="support23_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
-                      <geom name="support23_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5197.29860989 -51.9729860989" />
+                      <site name="support23_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                      <site name="support23_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                       <geom name="drag23" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                       <body name="link24" pos="0 0 0.015">
                         <joint name="slide24" class="slide" />
@@ -750,16 +559,8 @@
                         <site name="skin247" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                         <site name="skin248" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                         <site name="skin249" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                        <geom name="support24_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
-                        <geom name="support24_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5222.17436047 -52.2217436047" />
+                        <site name="support24_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                        <site name="support24_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                         <geom name="drag24" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                         <body name="link25" pos="0 0 0.015">
                           <joint name="slide25" class="slide" />
@@ -778,16 +579,8 @@
                           <site name="skin257" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                           <site name="skin258" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                           <site name="skin259" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                          <geom name="support25_0" class="support" pos="0.0125 0 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5249.97666994 -52.4997666994" />
-                          <geom name="support25_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5249.97666994 -52.4997666994" />
+                          <site name="support25_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                          <site name="support25_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                           <geom name="drag25" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                           <body name="link26" pos="0 0 0.015">
                             <joint name="slide26" class="slide" />
@@ -806,16 +599,8 @@
                             <site name="skin267" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                             <site name="skin268" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                             <site name="skin269" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                            <geom name="support26_0" class="support" pos="0.0125 0 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5280.70553831 -52.8070553831" />
-                            <geom name="support26_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5280.70553831 -52.8070553831" />
+                            <site name="support26_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                            <site name="support26_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                             <geom name="drag26" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                             <body name="link27" pos="0 0 0.015">
                               <joint name="slide27" class="slide" />
@@ -834,16 +619,8 @@
                               <site name="skin277" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                               <site name="skin278" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                               <site name="skin279" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                              <geom name="support27_0" class="support" pos="0.0125 0 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-5314.36098045 -53.1436098045" />
-                              <geom name="support27_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-5314.36098045 -53.1436098045" />
+                              <site name="support27_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                              <site name="support27_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                               <geom name="drag27" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                               <body name="link28" pos="0 0 0.015">
                                 <joint name="slide28" class="slide" />
@@ -862,16 +639,8 @@
                                 <site name="skin287" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                 <site name="skin288" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                 <site name="skin289" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                <geom name="support28_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
-                                <geom name="support28_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5350.98885191 -53.5098885191" />
+                                <site name="support28_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                <site name="support28_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                 <geom name="drag28" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                                 <body name="link29" pos="0 0 0.015">
                                   <joint name="slide29" class="slide" />
@@ -890,16 +659,8 @@
                                   <site name="skin297" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                   <site name="skin298" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                   <site name="skin299" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                  <geom name="support29_0" class="support" pos="0.0125 0 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_1" class="support" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_2" class="support" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_3" class="support" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_4" class="support" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_5" class="support" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_6" class="support" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
-                                  <geom name="support29_9" class="support" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" solref="-5531.90485272 -55.3190485272" />
+                                  <site name="support29_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                  <site name="support29_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                   <geom name="drag29" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                                   <body name="link30" pos="0 0 0.015">
                                     <joint name="slide30" class="slide" />
@@ -918,16 +679,8 @@
                                     <site name="skin307" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
                                     <site name="skin308" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
                                     <site name="skin309" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                    <geom name="support30_0" class="support" pos="0.0125 0 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_1" class="support" pos="0.0101127124297 0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_2" class="support" pos="0.00386271242969 0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_3" class="support" pos="-0.00386271242969 0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_4" class="support" pos="-0.0101127124297 0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_5" class="support" pos="-0.0125 1.53080849893e-18 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_6" class="support" pos="-0.0101127124297 -0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_8" class="support" pos="0.00386271242969 -0.0118882064537 0" solref="-10943.4806482 -109.434806482" />
-                                    <geom name="support30_9" class="support" pos="0.0101127124297 -0.00734731565366 0" solref="-10943.4806482 -109.434806482" />
+                                    <site name="support30_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
+                                    <site name="support30_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                                     <geom name="drag30" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                   </body>
                                 </body>
@@ -945,6 +698,7 @@
         </body>
       </body>
     </body>
+    <site name="surface" class="support" pos="0 0 0" />
   </worldbody>
   <tendon>
     <fixed name="actuator11" class="actuator">
@@ -1159,6 +913,68 @@
     <general name="pressure22" class="actuator" tendon="actuator22" />
     <general name="pressure31" class="actuator" tendon="actuator31" />
     <general name="pressure32" class="actuator" tendon="actuator32" />
+    <general name="support0_7" class="support" site="support0_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support0_8" class="support" site="support0_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support1_7" class="support" site="support1_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support1_8" class="support" site="support1_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support2_7" class="support" site="support2_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support2_8" class="support" site="support2_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support3_7" class="support" site="support3_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support3_8" class="support" site="support3_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support4_7" class="support" site="support4_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support4_8" class="support" site="support4_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support5_7" class="support" site="support5_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support5_8" class="support" site="support5_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support6_7" class="support" site="support6_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support6_8" class="support" site="support6_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support7_7" class="support" site="support7_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support7_8" class="support" site="support7_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support8_7" class="support" site="support8_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support8_8" class="support" site="support8_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support9_7" class="support" site="support9_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support9_8" class="support" site="support9_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support10_7" class="support" site="support10_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support10_8" class="support" site="support10_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support11_7" class="support" site="support11_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support11_8" class="support" site="support11_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support12_7" class="support" site="support12_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support12_8" class="support" site="support12_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support13_7" class="support" site="support13_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support13_8" class="support" site="support13_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support14_7" class="support" site="support14_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support14_8" class="support" site="support14_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support15_7" class="support" site="support15_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support15_8" class="support" site="support15_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support16_7" class="support" site="support16_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support16_8" class="support" site="support16_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support17_7" class="support" site="support17_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support17_8" class="support" site="support17_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support18_7" class="support" site="support18_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support18_8" class="support" site="support18_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support19_7" class="support" site="support19_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support19_8" class="support" site="support19_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support20_7" class="support" site="support20_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support20_8" class="support" site="support20_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support21_7" class="support" site="support21_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support21_8" class="support" site="support21_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support22_7" class="support" site="support22_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support22_8" class="support" site="support22_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support23_7" class="support" site="support23_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support23_8" class="support" site="support23_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support24_7" class="support" site="support24_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support24_8" class="support" site="support24_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support25_7" class="support" site="support25_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support25_8" class="support" site="support25_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support26_7" class="support" site="support26_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support26_8" class="support" site="support26_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support27_7" class="support" site="support27_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support27_8" class="support" site="support27_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support28_7" class="support" site="support28_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support28_8" class="support" site="support28_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support29_7" class="support" site="support29_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support29_8" class="support" site="support29_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support30_7" class="support" site="support30_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support30_8" class="support" site="support30_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
   </actuator>
   <sensor>
     <tendonpos name="length11" tendon="actuator11" />

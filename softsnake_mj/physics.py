@@ -30,6 +30,7 @@ from dm_control.rl.control import PhysicsError  # noqa: E402
 from custom_model.params import SnakeParams, WaterParams  # noqa: E402
 
 from .model import chain_geometry, prepare  # noqa: E402
+from .model.controls import pressure_count  # noqa: E402
 from .model.root import joint_addresses  # noqa: E402
 from .options import MjcfOptions  # noqa: E402
 from .suite.scene import scene_xml  # noqa: E402
@@ -163,7 +164,16 @@ class SnakePhysics(dm_mujoco.Physics):
 
     def pressures(self) -> np.ndarray:
         """The actuator pressures being applied (2n,) [bar]."""
-        return self.data.ctrl.copy()
+        return self.data.ctrl[: pressure_count(self.model.ptr)].copy()
+
+    def set_control(self, control: np.ndarray) -> None:
+        """Command the pressures (2n,) [bar]: the first controls (``model.controls``; the native
+        support's actuators after them take none)."""
+        control = np.asarray(control, float)
+        n = pressure_count(self.model.ptr)
+        if control.shape != (n,):
+            raise ValueError(f"control must have shape ({n},) (the pressures), got {control.shape}")
+        self.data.ctrl[:n] = control
 
     def skin(self) -> tuple[np.ndarray, np.ndarray]:
         """Skin points (P, 3) [m] and their submerged mask (P,) at the current state."""

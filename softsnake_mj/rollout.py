@@ -29,6 +29,7 @@ from custom_model.errors import SimulationError
 from custom_model.scenarios import Scenario
 from custom_model.trajectory import output_times
 
+from .model.controls import full_controls, pressure_count
 from .options import MjcfOptions
 from .simulate import MAX_SPEED, SnakeModel
 
@@ -83,7 +84,8 @@ class RolloutRun:
                 snake.reset()
             else:
                 mujoco.mj_setState(snake.model, snake.data, self.states[step - 1], _SPEC)
-                snake.data.ctrl[:] = self.controls[step - 1]  # not in the state; forces need it
+                # not in the state; forces need it (the pressures: model.controls)
+                snake.data.ctrl[: self.controls.shape[1]] = self.controls[step - 1]
             out.append(snake.sample())
         return {k: np.array([s[k] for s in out]) for k in out[0]}
 
@@ -121,16 +123,19 @@ def _batched(
     ctrl: np.ndarray,
     n_steps: int,
 ) -> np.ndarray:
-    """States after every step (B, n_steps, n_state), as ``SnakeModel.run_steps`` steps: the
+    """States after every step (B, n_steps, n_state) under the pressures ``ctrl`` (B, n_steps,
+    2 n), as ``SnakeModel.run_steps`` steps: the
     transient's steps as n substeps of dt / n (pressures at the substeps' times, every n-th
     state kept), then the rest at dt."""
     models = [s.model for s in snakes]
     dt = models[0].opt.timestep
     n_fine = min(snakes[0].transient_steps(), n_steps)
     if not n_fine:
-        return mj_rollout.rollout(models, datas, init, ctrl)[0]
+        return mj_rollout.rollout(models, datas, init, full_controls(models[0], ctrl))[0]
     n = snakes[0].options.transient_substeps
-    fine_ctrl = np.stack([s.controls(s.substep_times(0, n_fine)) for s in snakes])
+    fine_ctrl = np.stack(
+        [full_controls(s.model, s.controls(s.substep_times(0, n_fine))) for s in snakes]
+    )
     fine_models = [copy.copy(m) for m in models]
     for m in fine_models:
         m.opt.timestep = dt / n
@@ -138,7 +143,8 @@ def _batched(
     states = np.empty((len(snakes), n_steps, init.shape[1]))
     states[:, :n_fine] = fine[:, n - 1 :: n]
     if n_steps > n_fine:
-        rest, _ = mj_rollout.rollout(models, datas, states[:, n_fine - 1], ctrl[:, n_fine:])
+        rest_ctrl = full_controls(models[0], ctrl[:, n_fine:])
+        rest, _ = mj_rollout.rollout(models, datas, states[:, n_fine - 1], rest_ctrl)
         states[:, n_fine:] = rest
     return states
 
@@ -180,7 +186,7 @@ def rollout(
         raise ValueError("rollout: the scenarios' models must share one physics timestep")
     n_steps = max(int(np.rint(t[-1] / dt)) for t in times)
     init = np.empty((len(snakes), mujoco.mj_stateSize(m0, _SPEC)))
-    ctrl = np.empty((len(snakes), n_steps, m0.nu))
+    ctrl = np.empty((len(snakes), n_steps, pressure_count(m0)))  # the pressures [bar]
     for b, snake in enumerate(snakes):
         mujoco.mj_getState(snake.model, snake.data, init[b], _SPEC)
         ctrl[b] = snake.controls(np.arange(n_steps + 1) * dt)[:n_steps]

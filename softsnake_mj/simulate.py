@@ -198,8 +198,9 @@ class SnakeModel:
         kernel = self.kernel
         numpy_law = self.water == "points" and not self.in_plugin
         plugin_law = self.water == "points" and self.in_plugin
+        n = ctrl.shape[1]  # the pressures, ctrl[0 : 2 n] (model.controls)
         for i in range(len(ctrl)):
-            d.ctrl[:] = ctrl[i]
+            d.ctrl[:n] = ctrl[i]
             if numpy_law:
                 mujoco.mj_step1(m, d)
                 finish_points_step(m, d, kernel, kernel.step_forces(d))

@@ -12,14 +12,12 @@ import argparse
 from pathlib import Path
 
 import mujoco
-import numpy as np
 
 from custom_model.params import SnakeParams, WaterParams
 
 from ..options import MjcfOptions
-from ..water.coefficients import water_coefficients
-from ..water.mode import acting_water
-from .assemble import model_tree, probe_model
+from .assemble import model_tree, native_water
+from .hull_native import HullNative
 from .robot import robot_tree
 from .scene import SceneStyle, scene_tree
 from .timestep import derive_timestep
@@ -29,26 +27,9 @@ MODELS_DIR = Path(__file__).resolve().parent.parent.parent / "models"
 COMMITTED_WATERS = ("points", "native")
 
 
-def contact_solref(
-    params: SnakeParams, water: WaterParams, options: MjcfOptions, dt: float
-) -> np.ndarray:
-    """Per-body direct (negative) solref giving the native support k_w, c_w per point."""
-    model = probe_model(params, water, options, dt)
-    # The links by name: root "middle" numbers the bodies otherwise.
-    ids = [
-        model.body(f"link{k}").id for k in range(params.n_modules * options.links_per_module + 1)
-    ]
-    return water_coefficients(water, options).contact_solref(model.body_invweight0[ids, 0])
-
-
-def resolve(
-    params: SnakeParams, water: WaterParams, options: MjcfOptions
-) -> tuple[float, np.ndarray | None]:
-    """The step [s] (``options.timestep`` or :func:`derive_timestep`) and the native
-    support's per-body solref (None unless the native water acts)."""
-    dt = options.timestep or derive_timestep(params, water, options)
-    native = acting_water(water, options) == "native"
-    return dt, contact_solref(params, water, options, dt) if native else None
+def resolve(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
+    """The step [s]: ``options.timestep`` or :func:`derive_timestep`."""
+    return options.timestep or derive_timestep(params, water, options)
 
 
 def build_mjcf(params: SnakeParams, water: WaterParams, options: MjcfOptions | None = None) -> str:
@@ -62,8 +43,7 @@ def build_mjcf(params: SnakeParams, water: WaterParams, options: MjcfOptions | N
         The XML, loadable by ``mujoco.MjModel.from_xml_string`` and ``dm_control.mjcf``.
     """
     options = options or MjcfOptions()
-    dt, solref = resolve(params, water, options)
-    return to_text(model_tree(params, water, options, dt, solref))
+    return to_text(model_tree(params, water, options, resolve(params, water, options)))
 
 
 def robot_mjcf(
@@ -75,10 +55,12 @@ def robot_mjcf(
 ) -> str:
     """MJCF text of the robot alone (what a scene includes)."""
     options = options or MjcfOptions()
-    dt, solref = resolve(params, water, options)
-    mode = acting_water(water, options)
-    native = (water_coefficients(water, options), solref) if mode == "native" else None
-    return to_text(robot_tree(params, water, options, dt, native, marker_group=marker_group))
+    dt = resolve(params, water, options)
+    native = native_water(params, water, options)
+    robot = robot_tree(params, water, options, dt, native, marker_group=marker_group)
+    if isinstance(native, HullNative):  # the volume's drag boxes
+        native.fluid_bodies(robot)
+    return to_text(robot)
 
 
 def scene_mjcf(

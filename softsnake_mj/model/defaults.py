@@ -15,7 +15,8 @@ from ..water.coefficients import NativeCoefficients
 from .geometry import mid_extension
 from .xmlfmt import num, vec
 
-SKIN_SPHERE_RADIUS = 5e-4  # m: contact spheres of the native support (only their centres matter)
+SUPPORT_SITE_SIZE = "0.0005"  # m: the native support's sites (only their centres matter)
+SUPPORT_FORCE_LIMIT = 1e9  # N: the support actuators' force range [0, this] (never reached)
 ACTUATOR_SITE_SIZE = "0.002"  # m
 SKIN_SITE_SIZE = "0.0015"  # m
 TENDON_WIDTH = "0.002"  # m
@@ -102,28 +103,31 @@ def coupling_defaults(
 
 
 def native_defaults(top: ET.Element, coef: NativeCoefficients) -> None:
-    """Classes ``support`` (frictionless contact spheres of constant impedance) and ``drag``
+    """Classes ``support`` (a site and the clamped spring-damper actuator that pushes it up
+    while it is below the surface, ``softsnake_mj.model.native``) and ``drag``
     (ellipsoid-fluid spheres) of the native water."""
-    d = coef.impedance
-    quiet = dict(type="sphere", contype="0", mass="0")
-    _cls(
-        top,
-        "support",
-        "geom",
-        **quiet,
-        size=num(SKIN_SPHERE_RADIUS),
-        conaffinity="1",
-        condim="1",
+    cls = _cls(top, "support", "site", size=SUPPORT_SITE_SIZE, group="4", rgba="0.2 0.6 1 1")
+    # force = clamp(b1 (z - z_s) + b2 dz/dt, 0, limit): gain 0 (no control), an affine bias
+    # per actuator (its stiffness and damping), never a pull.
+    ET.SubElement(
+        cls,
+        "general",
+        gainprm="0",
+        biastype="affine",
+        forcelimited="true",
+        forcerange=vec(0, SUPPORT_FORCE_LIMIT),
+        ctrllimited="false",
         group="4",
-        solimp=vec(d, d, 0.001, 0.5, 2),
     )
     _cls(
         top,
         "drag",
         "geom",
-        **quiet,
-        size=num(coef.drag_sphere_radius),
+        type="sphere",
+        contype="0",
         conaffinity="0",
+        mass="0",
+        size=num(coef.drag_sphere_radius),
         group="5",
         fluidshape="ellipsoid",
     )

@@ -1,9 +1,10 @@
-"""The native volume water's geoms on each link: support spheres and two drag boxes.
+"""The native volume water on each link: three support sites (actuators) and two drag boxes.
 
 The coefficients are :func:`softsnake_mj.water.volume_native.volume_native_coefficients`'s;
 this module places them on the chain: each body stands for its segment of the rest backbone
 (interior links [-h, h] about their node, the tail [0, h], the head [-h, 0]), and carries,
-at the segment's centre, the three support spheres (classes ``support``), an inert
+at the segment's centre, the three support sites (class ``support``, each with its clamped
+spring-damper actuator, as the points' native support), an inert
 ellipsoid-model geom (class ``drag``, zero coefficients: no inertia-box drag of its own) and
 two welded child bodies whose inertia boxes are the drag (at the hull centre, e above the
 neutral axis). ``docs/volume.md``, "MuJoCo".
@@ -45,32 +46,33 @@ class HullNative:
 
     # what the shared native defaults read (softsnake_mj.model.defaults.native_defaults)
     @property
-    def impedance(self) -> float:
-        return self.coef.impedance
-
-    @property
     def drag_sphere_radius(self) -> float:
         return self.coef.drag_sphere_radius
 
-    def geoms(self, body: ET.Element, k: int, solref_scale: np.ndarray | None) -> None:
-        """Link k's spheres ``hull{k}_c``, ``hull{k}_l``, ``hull{k}_r`` and its inert
-        ellipsoid-model geom ``hulldrag{k}``; ``solref_scale`` (nb, 2) the per-body
-        (1 - d) A_hat (None: the probe model, MuJoCo's default solref)."""
-        c, zc, length = self.coef, self.centres[k], self.lengths[k]
-        stiff = c.stiffness * length
-        spheres = (
-            ("c", 0.0, 0.5 * stiff, c.damping_centre * length),
-            ("l", c.lateral_offset, 0.25 * stiff, c.damping_side * length),
-            ("r", -c.lateral_offset, 0.25 * stiff, c.damping_side * length),
-        )
-        for tag, x, k_i, b_i in spheres:
-            geom = ET.SubElement(body, "geom", {"name": f"hull{k}_{tag}", "class": "support"})
-            geom.set("pos", vec(x, c.contact_height, zc))
-            if solref_scale is not None:
-                geom.set("solref", vec(-k_i * solref_scale[k, 0], -b_i * solref_scale[k, 1]))
+    def geoms(self, body: ET.Element, k: int) -> None:
+        """Link k's support sites ``hull{k}_c``, ``hull{k}_l``, ``hull{k}_r`` (their
+        actuators: :meth:`supports`) and its inert ellipsoid-model geom ``hulldrag{k}``."""
+        c, zc = self.coef, self.centres[k]
+        for tag, x in (("c", 0.0), ("l", c.lateral_offset), ("r", -c.lateral_offset)):
+            site = ET.SubElement(body, "site", {"name": f"hull{k}_{tag}", "class": "support"})
+            site.set("pos", vec(x, c.contact_height, zc))
         # Inert ellipsoid-model geom: switches the link's own inertia-box drag off.
         inert = ET.SubElement(body, "geom", {"name": f"hulldrag{k}", "class": "drag"})
         inert.set("fluidcoef", "0 0 0 0 0")
+
+    def supports(self) -> list[tuple[str, float, float]]:
+        """(site, stiffness [N/m], damping [N s/m]) of each support actuator: per body, half
+        the waterplane stiffness K = (K / l) l at the centre and a quarter at each side, the
+        heave damping at the centre and the roll damping at the sides."""
+        c, out = self.coef, []
+        for k, length in enumerate(self.lengths):
+            stiff = c.stiffness * length
+            out += [
+                (f"hull{k}_c", 0.5 * stiff, c.damping_centre * length),
+                (f"hull{k}_l", 0.25 * stiff, c.damping_side * length),
+                (f"hull{k}_r", 0.25 * stiff, c.damping_side * length),
+            ]
+        return out
 
     def fluid_bodies(self, root: ET.Element) -> None:
         """Each link's two drag boxes as welded child bodies ``hullbox{k}_a``, ``_b`` at its
@@ -92,28 +94,10 @@ class HullNative:
                 ET.SubElement(child, "inertial", pos=vec(0, 0, 0), mass=num(m), diaginertia=exact)
 
 
-def hull_native(
-    params: SnakeParams,
-    water: WaterParams,
-    options: MjcfOptions,
-    timestep: float,
-    with_solref: bool,
-) -> tuple[HullNative, np.ndarray | None]:
-    """(HullNative, per-body solref scale or None) for ``robot_tree``'s ``native`` argument.
-
-    The solref scale needs the bodies' inverse weights, read from a probe model (the same
-    tree with MuJoCo's default solref) as ``compile.contact_solref`` does for the points.
-    """
+def hull_native(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> HullNative:
+    """The native volume water of the chain of ``options`` (``robot_tree``'s ``native``)."""
     from ..water.volume_native import volume_native_coefficients
     from .geometry import chain_geometry
 
     geo = chain_geometry(params, water, options.links_per_module)
-    layout = HullNative.of(geo, volume_native_coefficients(params, water), water.hull_offset)
-    if not with_solref:
-        return layout, None
-    from .assemble import probe_model
-
-    model = probe_model(params, water, options, timestep)
-    # The links by name: root "middle" numbers them otherwise, and the boxes are bodies too.
-    ids = [model.body(f"link{k}").id for k in range(geo.nb)]
-    return layout, layout.coef.contact_solref(model.body_invweight0[ids, 0])
+    return HullNative.of(geo, volume_native_coefficients(params, water), water.hull_offset)

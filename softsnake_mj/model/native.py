@@ -1,9 +1,12 @@
-"""The native water's geoms: lumped support spheres and fluid-drag spheres on each link.
+"""The native water on each link: lumped support actuators and fluid-drag spheres.
 
-One support sphere stands for the n points of one skin row on one body (at their centroid,
-n k_w and n c_w: the law is linear, so while its points are wet it gives their exact resultant
-force and moment) and one drag sphere for the body's keel points; lumping keeps the contact
-count, MuJoCo's main cost, low (``docs/mujoco.md``, "Water models").
+One support stands for the n points of one keel row on one body: a site at their centroid and
+a ``general`` actuator with a site transmission measured from the world's ``surface`` site,
+whose affine bias -n k_w (z - z_s) - n c_w dz/dt is clamped to [0, limit] (the points law's
+spring-damper that never pulls; the law is linear, so while its points are wet it gives their
+exact resultant force and moment). One drag sphere stands for the body's keel points. Only
+the keel rows carry a support: no other row ever wets in the validation envelope, and an
+actuator costs per step whether it pushes or not (``docs/mujoco.md``, "Water models").
 """
 
 from __future__ import annotations
@@ -21,13 +24,13 @@ from .xmlfmt import vec
 def native_groups(
     skin_body: np.ndarray, n_sigma: int, keel: np.ndarray
 ) -> tuple[list[tuple[int, int, np.ndarray]], list[tuple[int, np.ndarray]]]:
-    """Lumping of the native water: (body, row, points) per support sphere and (body, points)
-    per drag sphere (the body's points on the keel rows)."""
+    """Lumping of the native water: (body, row, points) per support (the keel rows) and
+    (body, points) per drag sphere (the body's points on the keel rows)."""
     idx = np.arange(skin_body.size)
     support, drag = [], []
     for k in np.unique(skin_body):
         on = idx[skin_body == k]
-        for row in range(n_sigma):
+        for row in keel:
             pts = on[on % n_sigma == row]
             if pts.size:
                 support.append((int(k), row, pts))
@@ -56,29 +59,19 @@ class NativeLayout:
         return cls(by_body, dict(drag), skin_local)
 
 
-def native_geoms(
-    body: ET.Element,
-    k: int,
-    layout: NativeLayout,
-    coef: NativeCoefficients,
-    contact_solref: np.ndarray | None,
-) -> None:
-    """The support spheres and the drag sphere of link k (classes ``support`` and ``drag``).
+def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoefficients) -> None:
+    """The support sites and the drag sphere of link k (classes ``support`` and ``drag``).
 
-    ``contact_solref``: per-body direct solref per point (None in the probe model that
-    measures the bodies' inverse weights, :func:`softsnake_mj.model.compile.contact_solref`).
     Under the volume law ``coef`` is a :class:`~softsnake_mj.model.hull_native.HullNative`,
-    which places its own geoms (docs/volume.md, "MuJoCo").
+    which places its own (docs/volume.md, "MuJoCo").
     """
     if hasattr(coef, "geoms"):  # the native volume water (softsnake_mj.model.hull_native)
-        coef.geoms(body, k, contact_solref)
+        coef.geoms(body, k)
         return
     local = layout.skin_local
     for row, rows in layout.support.get(k, ()):
-        sphere = ET.SubElement(body, "geom", {"name": f"support{k}_{row}", "class": "support"})
-        sphere.set("pos", vec(*local[rows].mean(axis=0)))
-        if contact_solref is not None:
-            sphere.set("solref", vec(*(contact_solref[k] * rows.size)))
+        site = ET.SubElement(body, "site", {"name": f"support{k}_{row}", "class": "support"})
+        site.set("pos", vec(*local[rows].mean(axis=0)))
     pts = layout.drag.get(k)
     # Every body gets its ellipsoid geom: a body without one would fall back to MuJoCo's
     # inertia-box fluid model (with N > 10 some nodes carry no skin ring): zero drag there.
@@ -87,3 +80,35 @@ def native_geoms(
     drag_geom = ET.SubElement(body, "geom", {"name": f"drag{k}", "class": "drag"})
     drag_geom.set("pos", vec(*centre))
     drag_geom.set("fluidcoef", vec(blunt, 0, 0, 0, 0))
+
+
+def supports(layout: NativeLayout, coef: NativeCoefficients) -> list[tuple[str, float, float]]:
+    """(site name, stiffness [N/m], damping [N s/m]) of every support actuator, by body: n k_w
+    and n c_w for the n points a site stands for (the native volume's own, ``HullNative``)."""
+    if hasattr(coef, "supports"):
+        return coef.supports()
+    k_w, c_w = coef.support_stiffness, coef.support_damping
+    return [
+        (f"support{k}_{row}", k_w * rows.size, c_w * rows.size)
+        for k in sorted(layout.support)
+        for row, rows in layout.support[k]
+    ]
+
+
+def support_actuators(
+    root: ET.Element, layout: NativeLayout, coef: NativeCoefficients, surface_z: float
+) -> None:
+    """The world's ``surface`` site (the reference of every support's depth, at the surface
+    height ``surface_z`` [m]) and one actuator per support site, appended after the pressure
+    actuators (so the pressures keep ctrl[0 : 2 n], ``softsnake_mj.model.pressure_count``)."""
+    world = root.find("worldbody")
+    ET.SubElement(world, "site", {"name": "surface", "class": "support"}, pos=vec(0, 0, surface_z))
+    act = root.find("actuator")
+    for name, stiffness, damping in supports(layout, coef):
+        ET.SubElement(
+            act,
+            "general",
+            {"name": name, "class": "support", "site": name, "refsite": "surface"},
+            gear="0 0 1 0 0 0",
+            biasprm=vec(0, -stiffness, -damping),
+        )

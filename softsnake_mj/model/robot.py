@@ -20,7 +20,7 @@ from ..water.coefficients import NativeCoefficients
 from ..water.plugin import law_in_plugin
 from .defaults import chain_defaults, coupling_defaults, native_defaults
 from .geometry import ChainGeometry, chain_geometry
-from .native import NativeLayout, native_geoms
+from .native import NativeLayout, native_geoms, support_actuators
 from .plugin import points_plugin
 from .root import root_node
 from .xmlfmt import num, quat, vec
@@ -146,20 +146,21 @@ def skin_sites(body: ET.Element, k: int, skin_body: np.ndarray, skin_local: np.n
 def chain(
     world: ET.Element,
     geo: ChainGeometry,
-    native: tuple[NativeCoefficients, np.ndarray | None] | None,
+    native: NativeCoefficients | None,
     root_k: int = 0,
+    layout: NativeLayout | None = None,
 ) -> ET.Element:
     """The nested link bodies from the root link ``root_k``: first the tail-side branch, then
     the head side (the body order :func:`softsnake_mj.model.root.joint_addresses` assumes);
-    ``native`` = (coefficients, solref) adds the native geoms. Returns the root body."""
+    ``native`` (its coefficients, with ``layout``) adds the native sites and geoms. Returns the
+    root body."""
     skin_body, skin_local = geo.skin_layout()
-    layout = NativeLayout.of(geo) if native is not None else None
 
     def add(parent: ET.Element, k: int) -> ET.Element:
         body = link_body(parent, k, geo, root_k)
         skin_sites(body, k, skin_body, skin_local)
         if native is not None:
-            native_geoms(body, k, layout, *native)
+            native_geoms(body, k, layout, native)
         return body
 
     root_body = parent = add(world, root_k)
@@ -248,14 +249,15 @@ def robot_tree(
     water: WaterParams,
     options: MjcfOptions,
     timestep: float,
-    native: tuple[NativeCoefficients, np.ndarray | None] | None = None,
+    native: NativeCoefficients | None = None,
     *,
     marker_group: int | None = None,
 ) -> ET.Element:
     """The robot's MJCF tree (no scene) at ``timestep`` [s].
 
-    ``native`` = (coefficients, per-body solref or None) adds the native water (its fluid
-    density in ``option`` and its spheres); ``marker_group`` moves sites and tendons to
+    ``native`` (the coefficients, or a ``HullNative`` under the volume law) adds the native
+    water (its fluid density in ``option``, its drag geoms, support sites and actuators);
+    ``marker_group`` moves sites and tendons to
     that visual group (:func:`softsnake_mj.model.defaults.chain_defaults`).
     """
     geo = chain_geometry(params, water, options.links_per_module)
@@ -268,15 +270,18 @@ def robot_tree(
         gains = coupling_gains(params, geo.N, options.actuation, options.coupling_stiffness)
         coupling_defaults(top, gains, marker_group, modal_n=geo.N if fixed_act else None)
     if native is not None:
-        native_defaults(top, native[0])
+        native_defaults(top, native)
     asset = ET.SubElement(root, "asset")
     ET.SubElement(asset, "material", name="skin", rgba="0.85 0.45 0.2 1")
     root_k = root_node(geo.nb, options.root)
-    base = chain(ET.SubElement(root, "worldbody"), geo, native, root_k)
+    layout = NativeLayout.of(geo) if native is not None else None
+    base = chain(ET.SubElement(root, "worldbody"), geo, native, root_k, layout)
     if law_in_plugin(water, options):
         points_plugin(root, base, geo, water)
     tendons = actuators(root, params, geo.N, options.actuation)
     if options.coupling == "equality":
         coupling_tendons(tendons, params, geo.N, options.actuation)
+    if native is not None:
+        support_actuators(root, layout, native, water.surface_z)
     sensors(root, geo.n)
     return root

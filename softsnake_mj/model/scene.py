@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 
 from custom_model.params import WaterParams
 
-from .defaults import SKIN_SPHERE_RADIUS
 from .xmlfmt import vec
 
 LIGHT_NAME = "sun"
@@ -38,26 +37,15 @@ class SceneStyle:
     offscreen: tuple[int, int] = (1280, 720)
 
 
-def surface_height(water: WaterParams, mode: str) -> float:
-    """Height of the water plane [m]: the surface, lowered by the support spheres' radius
-    under the native water (their centres then touch the plane at the surface)."""
-    return water.surface_z - (SKIN_SPHERE_RADIUS if mode == "native" else 0.0)
-
-
-def water_surface(world: ET.Element, water: WaterParams, mode: str, group: str) -> ET.Element:
-    """The water plane: the native support's contact plane (colliding with the spheres only;
-    solmix 0 hands the contact parameters to them), a visual plane otherwise."""
-    native = mode == "native"
+def water_surface(world: ET.Element, water: WaterParams, group: str) -> ET.Element:
+    """The water plane at the surface, visual only: no water mode collides with it (the
+    native support is made of actuators, ``softsnake_mj.model.native``)."""
     surface = ET.SubElement(world, "geom", name="water_surface", type="plane", size="5 5 0.1")
-    surface.set("pos", vec(0, 0, surface_height(water, mode)))
+    surface.set("pos", vec(0, 0, water.surface_z))
     surface.set("material", "water")
     surface.set("group", group)
-    if native:
-        contact = {"contype": "1", "conaffinity": "0", "solmix": "0", "condim": "1"}
-    else:
-        contact = {"contype": "0", "conaffinity": "0"}
-    for key, value in contact.items():
-        surface.set(key, value)
+    surface.set("contype", "0")
+    surface.set("conaffinity", "0")
     return surface
 
 
@@ -86,7 +74,7 @@ def scene_tree(
     ET.SubElement(asset, "material", name="water", **style.water_material)
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "light", name=LIGHT_NAME, pos="0 0 3", dir="0 0 -1", directional="true")
-    water_surface(world, water, mode, style.surface_group)
+    water_surface(world, water, style.surface_group)
     prefix = style.camera_prefix
     ET.SubElement(
         world, "camera", name=f"{prefix}side", pos="0.22 -1.2 0.45", xyaxes="1 0 0 0 0.35 1"

@@ -61,30 +61,29 @@ def tendon_jacobian(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     return jac
 
 
-def _add_support(
+def _support(
     model: mujoco.MjModel,
     data: mujoco.MjData,
     params: SnakeParams,
     water: WaterParams,
     options: MjcfOptions,
-    stiff: np.ndarray,
-    damp: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``stiff`` and ``damp`` plus the water support in qvel space (nv, nv): k_w, c_w on
-    every keel point (the native model's own coefficients under "native")."""
+    """The water support in qvel space, stiffness and damping (nv, nv): k_w, c_w on every
+    keel point (the native model's own coefficients under "native"); zero without water."""
     mode = acting_water(water, options)
-    if mode == "none":
-        return stiff, damp
     k_w, c_w = water.support_stiffness, water.support_damping
     if mode == "native":
         coef = water_coefficients(water, options)
         k_w, c_w = coef.support_stiffness, coef.support_damping
+    stiff, damp = np.zeros((model.nv, model.nv)), np.zeros((model.nv, model.nv))
+    if mode == "none":
+        return stiff, damp
     jacp = np.zeros((3, model.nv))
     for i in keel_sites(model, params, water, options.links_per_module):
         mujoco.mj_jacSite(model, data, jacp, None, i)
         jz = jacp[2]
-        stiff = stiff + k_w * np.outer(jz, jz)
-        damp = damp + c_w * np.outer(jz, jz)
+        stiff += k_w * np.outer(jz, jz)
+        damp += c_w * np.outer(jz, jz)
     return stiff, damp
 
 
@@ -122,10 +121,13 @@ def _split_terms(
     d_i, d_e = (d_t, zero.copy()) if implicit_d else (zero.copy(), d_t.copy())
     d_i = d_i + np.diag(model.dof_damping)  # joint damping: implicit under every integrator
     k_i, k_e = (k_t, zero.copy()) if implicit_k else (zero.copy(), k_t.copy())
-    if implicit_k and acting_water(water, options) == "native":
-        k_i, d_i = _add_support(model, data, params, water, options, k_i, d_i)
-    else:
-        k_e, d_e = _add_support(model, data, params, water, options, k_e, d_e)
+    k_s, d_s = _support(model, data, params, water, options)
+    # The points law is an external force: explicit everywhere. The native support's
+    # actuators enter the implicit integrators' velocity derivatives (their damping) and,
+    # under "discrete", its position derivatives too (measured: the drop floats at 1/30 s).
+    native = acting_water(water, options) == "native"
+    k_i, k_e = (k_i + k_s, k_e) if implicit_k and native else (k_i, k_e + k_s)
+    d_i, d_e = (d_i + d_s, d_e) if implicit_d and native else (d_i, d_e + d_s)
     return mass, k_i, k_e, d_i, d_e
 
 

@@ -3,9 +3,8 @@ a target marker and a CoM-velocity sensor added.
 
 Built from the same pieces as :func:`softsnake_mj.build_mjcf` (the robot tree, the scene around
 it) with a :class:`~softsnake_mj.model.scene.SceneStyle` for the look, then extended with new
-elements only; nothing of the physics changes: the added geoms neither collide nor carry mass,
-the water surface keeps its collision attributes (the native support plane) and sensors only
-read the state.
+elements only; nothing of the physics changes: the added geoms neither collide nor carry mass
+and sensors only read the state.
 
 Cameras (``CAMERAS``):
     "top", "side": track the snake's centre of mass (MuJoCo ``mode="trackcom"`` on the world
@@ -26,10 +25,9 @@ from custom_model.params import SnakeParams, WaterParams
 from ..model.assemble import model_tree
 from ..model.compile import resolve
 from ..model.geometry import chain_geometry
-from ..model.scene import SceneStyle, surface_height
+from ..model.scene import SceneStyle
 from ..model.xmlfmt import to_text
 from ..options import MjcfOptions
-from ..water.mode import acting_water
 
 CAMERAS = ("top", "side", "fixed_top", "fixed_side")
 TOP_OFFSET = (0.0, 0.0, 0.75)  # m from the CoM: 0.62 m x 0.83 m of water in view at 4:3
@@ -144,11 +142,11 @@ def scene_xml(
         offscreen: the smallest off-screen buffer (width, height) [px] to allow.
     """
     options = options or MjcfOptions()
-    dt, solref = resolve(params, water, options)
+    dt = resolve(params, water, options)
     size = tuple(max(a, b) for a, b in zip(offscreen, MIN_OFFSCREEN, strict=True))
     style = SceneStyle("fixed_", WATER_MATERIAL, "0", size)
-    root = model_tree(params, water, options, dt, solref, style=style, marker_group=HIDDEN_GROUP)
+    root = model_tree(params, water, options, dt, style=style, marker_group=HIDDEN_GROUP)
     geo = chain_geometry(params, water, options.links_per_module)
     com0 = R0 @ np.array([0.0, 0.0, geo.straight_com()])  # the tail sits at the origin
-    _extras(root, com0, surface_height(water, acting_water(water, options)), target)
+    _extras(root, com0, water.surface_z, target)
     return to_text(root)

@@ -62,6 +62,7 @@ from custom_model.params import SnakeParams, WaterParams, check_range
 from custom_model.scenarios import gait_scenario
 
 from ..model import qpos_from_reference
+from ..model.controls import pressure_count
 from ..options import MjcfOptions
 from ..physics import SnakePhysics
 from .actions import PressureMap
@@ -162,7 +163,8 @@ class SoftSnakeTask(base.Task):
         return self._params
 
     def action_spec(self, physics: SnakePhysics):
-        names = [physics.model.id2name(i, "actuator") for i in range(physics.model.nu)]
+        count = pressure_count(physics.model.ptr)  # the pressures (model.controls)
+        names = [physics.model.id2name(i, "actuator") for i in range(count)]
         return self.actions.spec(names)
 
     def action_from_pressures(self, pressures: np.ndarray) -> np.ndarray:
@@ -177,7 +179,7 @@ class SoftSnakeTask(base.Task):
         q[3] += self.heading
         physics.data.qpos[:] = start_qpos(physics, q)
         physics.data.qvel[:] = 0.0
-        physics.data.ctrl[:] = self._p0
+        physics.set_control(self._p0)
         if physics.model.na:  # the pressure lag's states (MuJoCo resets them to 0)
             physics.data.act[:] = self._p0
         physics.forward()

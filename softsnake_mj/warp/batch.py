@@ -19,6 +19,7 @@ import copy
 import mujoco
 import numpy as np
 
+from ..model.controls import pressure_count
 from .engine import apply_controls, check_state, count_step, default_device, mjw, start_chunk, wp
 
 MAX_SPEED = 100.0  # m/s or rad/s: the divergence bound of softsnake_mj.simulate
@@ -74,7 +75,8 @@ class WarpBatch:
         self.device = default_device(device)
         self.nworld = nworld
         self.timestep = float(model.opt.timestep)
-        self.nq, self.nv, self.nu = model.nq, model.nv, model.nu
+        # nu: the pressures (model.controls); the native support's actuators take no control
+        self.nq, self.nv, self.nu = model.nq, model.nv, pressure_count(model)
         self.max_speed = float(max_speed)
         host = copy.copy(model)
         host.opt.disableflags &= ~int(HOST_ONLY_FLAGS)

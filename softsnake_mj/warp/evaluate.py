@@ -32,6 +32,7 @@ from custom_model.stats import realtime_factor
 from custom_model.trajectory import Trajectory, output_times
 
 from .. import MjcfOptions, qpos_from_reference, qvel_from_reference
+from ..model.controls import pressure_count
 from ..simulate import SnakeModel
 from ..stats import MujocoStats
 from .batch import WarpBatch
@@ -102,7 +103,7 @@ class WarpRun:
             d.qpos[:], d.qvel[:] = self.qpos[k], self.qvel[k]
             d.time = self.steps[k] * m.opt.timestep
             if self.steps[k] > 0:  # the pressures of the step that led here (not in the state)
-                d.ctrl[:] = self.controls[self.steps[k] - 1]
+                d.ctrl[: self.controls.shape[1]] = self.controls[self.steps[k] - 1]
             out.append(self.snake.sample())
         return {key: np.array([s[key] for s in out]) for key in out[0]}
 
@@ -222,7 +223,7 @@ def _run_group(
         gait_controls(sc, np.arange(s[-1] + 1) * dt) for sc, s in zip(batch, steps, strict=True)
     ]
     n_steps = max(int(s[-1]) for s in steps)
-    ctrl = np.empty((n_steps + 1, len(batch), m.nu))
+    ctrl = np.empty((n_steps + 1, len(batch), pressure_count(m)))
     for b, c in enumerate(controls):
         ctrl[:, b] = c[np.minimum(np.arange(n_steps + 1), len(c) - 1)]
     layout = (n_links, options.actuation, options.root)  # the chain's layout (SnakeModel.reset)

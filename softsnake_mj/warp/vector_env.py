@@ -38,6 +38,7 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from ..model.controls import pressure_count
 from ..model.root import joint_addresses
 from ..options import MjcfOptions
 from ..suite import soft_snake
@@ -143,7 +144,7 @@ class SwimVectorEnv(VectorEnv):
         self._head = model.body(f"link{nb - 1}").id
         self._tail = model.body("link0").id  # by name: root "middle" renumbers the links
         self._vel_adr = int(model.sensor("com_velocity").adr[0])
-        self.nu = model.nu
+        self.nu = pressure_count(model)  # the pressures (model.controls)
 
     def _setup_spaces(self) -> None:
         lo, hi = self.task.actions.bounds

@@ -1,7 +1,7 @@
 """The "native" water's MuJoCo coefficients, derived from the water law in one place.
 
-How MuJoCo's soft contacts and ellipsoid fluid model reproduce the points law's support and
-drag (and what they cannot) is derived in ``docs/mujoco.md`` ("Water models").
+How MuJoCo's clamped actuators and ellipsoid fluid model reproduce the points law's support
+and drag (and what they cannot) is derived in ``docs/mujoco.md`` ("Water models").
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ import numpy as np
 from custom_model.params import WaterParams
 from custom_model.water import PointsLaw
 
-NATIVE_IMPEDANCE = 0.01
 DRAG_SPHERE_RADIUS = 1e-3  # m
 
 
@@ -23,13 +22,11 @@ class NativeCoefficients:
     """MuJoCo parameters of the native water derived from the points law.
 
     Attributes:
-        impedance: constant solimp d of the support contacts [-].
         drag_sphere_radius: radius a of the fluid-drag spheres [m].
         blunt_drag: ellipsoid-model C_blunt = C_D A / (2 pi a^2) [-].
         support_stiffness, support_damping: k_w [N/m] and c_w [N s/m] per point.
     """
 
-    impedance: float
     drag_sphere_radius: float
     blunt_drag: float
     support_stiffness: float
@@ -39,7 +36,6 @@ class NativeCoefficients:
         # (name, low, high, low open): zero drag and zero damping are meaningful (no drag, an
         # undamped float) and come from WaterParams that allow them; the rest must be positive.
         limits = (
-            ("impedance", 0.0, 1.0, True),
             ("drag_sphere_radius", 0.0, 0.1, True),
             ("blunt_drag", 0.0, 1e9, False),
             ("support_stiffness", 0.0, 1e7, True),
@@ -49,20 +45,13 @@ class NativeCoefficients:
             value = getattr(self, name)
             ok = isinstance(value, (int, float)) and not isinstance(value, bool)
             ok = ok and math.isfinite(value) and (value > lo if lo_open else value >= lo)
-            ok = ok and (value < hi if name == "impedance" else value <= hi)
+            ok = ok and value <= hi
             if not ok:
                 left = "(" if lo_open else "["
-                right = ")" if name == "impedance" else "]"
                 raise ValueError(
                     f"NativeCoefficients.{name} must be a finite number in "
-                    f"{left}{lo:g}, {hi:g}{right}, got {value!r}"
+                    f"{left}{lo:g}, {hi:g}], got {value!r}"
                 )
-
-    def contact_solref(self, inv_weight: np.ndarray) -> np.ndarray:
-        """Direct solref (-k, -b) per body from its translational inverse weight [1/kg]:
-        k = k_w (1 - d) A_hat and b = c_w (1 - d) A_hat give a spring-damper k_w, c_w."""
-        scale = (1.0 - self.impedance) * np.asarray(inv_weight, float)
-        return -np.stack([self.support_stiffness * scale, self.support_damping * scale], axis=1)
 
 
 def native_coefficients(water: WaterParams) -> NativeCoefficients:
@@ -70,12 +59,11 @@ def native_coefficients(water: WaterParams) -> NativeCoefficients:
 
     MuJoCo's blunt drag on a sphere of radius a is rho C_blunt (pi a^2) |v| v (no 1/2), so
     C_blunt = C_D A / (2 pi a^2) per point gives the law's 1/2 C_D rho A |v| v; the support
-    keeps the law's k_w, c_w (``docs/mujoco.md``, "Water models").
+    actuators keep the law's k_w, c_w (``docs/mujoco.md``, "Water models").
     """
     law = PointsLaw(water)  # the law the native water approximates, whatever water.model says
     a = DRAG_SPHERE_RADIUS
     return NativeCoefficients(
-        impedance=NATIVE_IMPEDANCE,
         drag_sphere_radius=a,
         blunt_drag=law.drag_coefficient * law.point_area / (2 * np.pi * a * a),
         support_stiffness=law.support_stiffness,

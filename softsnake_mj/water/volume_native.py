@@ -1,16 +1,18 @@
-"""The "native" approximation of the volume law (SPEC 4b): MuJoCo's own contacts and fluid model.
+"""The "native" approximation of the volume law (SPEC 4b): MuJoCo's own actuators and fluid model.
 
 For batched or GPU rollouts (no Python in the step) the volume law is replaced, per link body,
 by MuJoCo machinery whose coefficients all come from :func:`volume_native_coefficients`:
 
-- **support**: three frictionless contact spheres against the water plane at the body's
-  segment centre, linearised about the floating depth d0 (rho A(d0) L = n m): a linear spring
-  of the waterplane stiffness K = rho g w(d0) l per body (l its share of the rest length) whose
-  force is the buoyancy rho g A(d0) l at d0, so its contact points sit A(d0)/w(d0) - d0 below
-  the hull centre; half of K on a centre sphere, a quarter on each of two spheres at +-y_s
-  beside it, with y_s^2 = 2 A (A / w - d0) / w so that the pair's roll stiffness minus the
-  springs' pendulum term is the buoyancy's rho g A e l. The heave damping c_v w l sits on the
-  centre sphere, the roll damping c_r (A / pi R^2) l on the pair (b y_s^2 each);
+- **support**: three support sites at the body's segment centre, each pushed up by a
+  clamped spring-damper actuator measured from the surface (as the points' native
+  support, ``softsnake_mj.model.native``), linearised about the floating depth d0
+  (rho A(d0) L = n m): a linear spring of the waterplane stiffness K = rho g w(d0) l per
+  body (l its share of the rest length) whose force is the buoyancy rho g A(d0) l at d0, so
+  its sites sit A(d0)/w(d0) - d0 below the hull centre; half of K on a centre site, a quarter
+  on each of two sites at +-y_s beside it, with y_s^2 = 2 A (A / w - d0) / w so that the
+  pair's roll stiffness minus the springs' pendulum term is the buoyancy's rho g A e l. The
+  heave damping c_v w l sits on the centre site, the roll damping c_r (A / pi R^2) l on the
+  pair (b y_s^2 each);
 - **drag**: MuJoCo's inertia-box fluid model, whose quadratic drag is per body axis,
   -1/2 rho b_j b_k |v_i| v_i (b the body's equivalent inertia box): the law's structure
   (-1/2 rho C ds |v.e| (v.e) e along t, b, u) for a level body. Each link carries two
@@ -50,12 +52,6 @@ FLUID_BODY_MASS = 1e-6  # kg
 # sqrt(6 mjMINVAL / m) = 7.7e-5 m for this mass: eps stays above it, and the derivation
 # counts its small areas exactly.
 THIN_BOX = 1e-4  # m
-# Constant impedance d of the support contacts. MuJoCo's soft contact gives the spring
-# k A_hat / (A + R) with R = (1 - d) / d A_hat: exact when the contact's inverse inertia A is
-# the body's translational A_hat, softer where rotation adds to A (the side spheres, 23 mm off
-# the roll axis). d = 0.01 (the points' value) measured heave -2.5 % and roll -10 %;
-# d = 0.001 makes R dominate: -0.2 % and -1.1 % (docs/volume.md, "MuJoCo").
-HULL_IMPEDANCE = 0.001
 
 
 @dataclass(frozen=True)
@@ -63,20 +59,18 @@ class VolumeNativeCoefficients:
     """Per-body MuJoCo parameters of the native volume water (SI units).
 
     Attributes:
-        impedance: constant solimp d of the support contacts [-].
         drag_sphere_radius: size of the "drag" default class [m] (the links' inert geoms).
         float_depth: d0, the hull-centre depth of the unstretched float [m].
-        contact_height: height of the support contacts above the neutral axis [m] (< 0).
-        lateral_offset: y_s of the side spheres [m].
+        contact_height: height of the support sites above the neutral axis [m] (< 0).
+        lateral_offset: y_s of the side sites [m].
         stiffness, damping_centre, damping_side: per unit body length: K / l [N/m^2], the
-            centre sphere's heave damping and each side sphere's damping [N s/m^2].
+            centre site's heave damping and each side site's damping [N s/m^2].
         drag_lateral, drag_vertical, drag_axial: C_n h, C_n w', C_t P at d0 [m]: the drag
             areas per unit length (the law's gain over 1/2 rho ds).
         support_stiffness, support_damping: the support spread over the keel points (P of
             them), for the step's stability estimate (``derive_timestep``) [N/m, N s/m].
     """
 
-    impedance: float
     drag_sphere_radius: float
     float_depth: float
     contact_height: float
@@ -89,14 +83,6 @@ class VolumeNativeCoefficients:
     drag_axial: float
     support_stiffness: float
     support_damping: float
-
-    def contact_solref(self, inv_weight: np.ndarray) -> np.ndarray:
-        """Per-body solref scale (nb, 2): (1 - d) A_hat, the factor that turns a sphere's
-        stiffness and damping into MuJoCo's direct solref (-k (1 - d) A_hat, -b (1 - d) A_hat)
-        (as ``NativeCoefficients.contact_solref``, A_hat the body's translational inverse
-        weight [1/kg])."""
-        scale = (1.0 - self.impedance) * np.asarray(inv_weight, float)
-        return np.stack([scale, scale], axis=1)
 
     def drag_boxes(self, length: float) -> tuple[np.ndarray, np.ndarray]:
         """Boxes A and B (b_x lateral, b_y up, b_z along) [m] of a link of ``length`` [m]:
@@ -134,14 +120,13 @@ def volume_native_coefficients(params: SnakeParams, water: WaterParams) -> Volum
     sec = hull_section(np.array([d0]), law.hull_radius)
     area, width = float(sec.area[0]), float(sec.width[0])
     rho_g = law.density * law.gravity
-    drop = area / width - d0  # contact points below the hull centre
+    drop = area / width - d0  # the support sites below the hull centre
     y_s = math.sqrt(2.0 * area * drop / width)
     fraction = area / (math.pi * law.hull_radius**2)
     damping_side = law.roll_damping * fraction / (2.0 * y_s * y_s)
     heave = law.heave_damping * width
     n_keel = 2 * water.n_rings(params.n_modules)
     return VolumeNativeCoefficients(
-        impedance=HULL_IMPEDANCE,
         drag_sphere_radius=DRAG_CLASS_RADIUS,
         float_depth=d0,
         contact_height=law.hull_offset - drop,

@@ -23,6 +23,7 @@ from softsnake_mj.gl import choose_gl
 from softsnake_mj.model import model_paths, robot_mjcf, scene_mjcf
 from softsnake_mj.model.assemble import model_tree
 from softsnake_mj.model.compile import resolve
+from softsnake_mj.model.controls import pressure_count
 from softsnake_mj.model.scene import LIGHT_NAME
 from softsnake_mj.simulate import SnakeModel
 from softsnake_mj.water import SUPPORTED_LAWS, acting_water
@@ -43,12 +44,27 @@ def _numeric_fields(model: mujoco.MjModel) -> dict[str, np.ndarray]:
     return out
 
 
+def _assert_same_pressures_and_drag(old: mujoco.MjModel, new: mujoco.MjModel) -> None:
+    """The first 2 n actuators (the pressures) and every drag geom equal, field by field."""
+    n = 2 * SnakeParams().n_modules
+    for name in dir(old):
+        if name.startswith("actuator_") and isinstance(getattr(old, name), np.ndarray):
+            np.testing.assert_array_equal(getattr(old, name)[:n], getattr(new, name)[:n], name)
+    drags = [old.geom(i).name for i in range(old.ngeom) if old.geom(i).name.startswith("drag")]
+    assert drags
+    for geom in drags:
+        i, j = old.geom(geom).id, new.geom(geom).id
+        for field in ("geom_size", "geom_pos", "geom_fluid", "geom_type", "geom_group"):
+            np.testing.assert_array_equal(getattr(old, field)[i], getattr(new, field)[j], geom)
+
+
 @pytest.mark.parametrize("water", ["points", "native"])
 def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
     """The committed MJCF of before the split (one file, no default classes, the scene inside
     the robot; kept gzipped in tests/softsnake_mj/data) and today's build of its options
-    compile to the same model, every numeric field bit for bit; compile_model is that model
-    with the added mass stripped and autoreset disabled, nothing else."""
+    compile to the same model, every numeric field bit for bit (under "native" all but its
+    support, which is made of actuators now); compile_model is that model with the added
+    mass stripped and autoreset disabled, nothing else."""
     old_text = gzip.decompress((DATA / f"soft_snake_{water}_v1.xml.gz").read_bytes()).decode()
     old = mujoco.MjModel.from_xml_string(old_text)
     # the numpy law path: the compiled one only adds its plugin instance to the same model;
@@ -59,13 +75,21 @@ def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
     new = mujoco.MjModel.from_xml_string(build_mjcf(p, w, o))
     a, b = _numeric_fields(old), _numeric_fields(new)
     assert a.keys() == b.keys()
+    support = ("geom_", "site_", "actuator_", "bvh_", "body_bvh", "body_geom", "body_con")
     for name in a:
+        # native: the support's contact spheres became sites and actuators (and the actuator
+        # sites' ids, wrap_objid, moved): the rest of the model, bit for bit; the pressure
+        # actuators and the drag spheres below
+        if water == "native" and name.startswith((*support, "key_ctrl", "wrap_objid")):
+            continue
         np.testing.assert_array_equal(a[name], b[name], err_msg=name)
+    if water == "native":
+        _assert_same_pressures_and_drag(old, new)
     for name in ("timestep", "integrator", "density", "viscosity", "gravity", "disableflags"):
         np.testing.assert_array_equal(getattr(old.opt, name), getattr(new.opt, name), name)
     stepped = compile_model(p, w, o)
-    ellipsoid = old.geom_fluid[:, 0] > 0
-    expected = old.geom_fluid.copy()
+    ellipsoid = new.geom_fluid[:, 0] > 0
+    expected = new.geom_fluid.copy()
     expected[ellipsoid, 6:12] = 0.0
     np.testing.assert_array_equal(stepped.geom_fluid, expected)
     assert stepped.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_AUTORESET
@@ -84,9 +108,16 @@ def test_classes_carry_the_shared_attributes() -> None:
     joints = root.find("worldbody").iter("joint")
     assert {e.get("class") for e in joints} == {"slide", "hinge"}
     assert {e.get("class") for e in root.find("tendon").iter("spatial")} == {"actuator"}
-    generals = root.find("actuator").iter("general")
-    assert all(set(g.attrib) == {"name", "class", "tendon"} for g in generals)
-    spheres = [g for g in root.iter("geom") if g.get("class") in ("support", "drag")]
+    generals = list(root.find("actuator").iter("general"))
+    pressures = [g for g in generals if g.get("class") == "actuator"]
+    assert len(pressures) == 2 * SnakeParams().n_modules
+    assert all(set(g.attrib) == {"name", "class", "tendon"} for g in pressures)
+    supports = [g for g in generals if g.get("class") == "support"]
+    assert len(supports) == len(generals) - len(pressures)
+    assert all(
+        set(g.attrib) == {"name", "class", "site", "refsite", "gear", "biasprm"} for g in supports
+    )
+    spheres = [g for g in root.iter("geom") if g.get("class") == "drag"]
     assert spheres and all("size" not in g.attrib and "type" not in g.attrib for g in spheres)
     classes = [d.get("class") for d in root.find("default")]
     assert None not in classes  # the main class stays MuJoCo's: nothing leaks into a scene
@@ -125,8 +156,8 @@ def test_suite_scene_adds_to_the_scene_without_patching(target: bool) -> None:
     from softsnake_mj.suite import scene as suite_scene
 
     style = suite_scene.SceneStyle("fixed_", suite_scene.WATER_MATERIAL, "0", (1280, 720))
-    dt, solref = resolve(p, w, o)
-    base = model_tree(p, w, o, dt, solref, style=style, marker_group=HIDDEN_GROUP)
+    dt = resolve(p, w, o)
+    base = model_tree(p, w, o, dt, style=style, marker_group=HIDDEN_GROUP)
     renamed = [g for g in base.iter("geom") if g.get("material") == "skin"]
     assert renamed  # the capsules' class (and whatever else wears the body's material)
     for geom in renamed:
@@ -259,23 +290,26 @@ def test_posing_a_trajectory_follows_the_root() -> None:
 
 
 @pytest.mark.parametrize("law", ["points", "volume"])
-def test_native_support_solref_follows_the_root(law: str) -> None:
-    """The native support's per-link solref comes from each link's own inverse weight, found
-    by name: with root "middle" (bodies renumbered) every support geom keeps the tail root's
-    solref (the links' inverse weights agree to 1e-9 between the roots; the tail's is twice
-    an interior link's, so a permuted table fails by a factor ~2)."""
+def test_native_support_follows_the_root(law: str) -> None:
+    """The native support's actuators are found by name: with root "middle" (bodies
+    renumbered) every support keeps the tail root's spring-damper and its site's place on
+    its link; they come after the pressures, which alone take a control."""
     water = WaterParams(model=law)
     models = [
         compile_model(SnakeParams(), water, MjcfOptions(water="native", root=root))
         for root in ("tail", "middle")
     ]
+    m0 = models[0]
     names = [
-        models[0].geom(i).name
-        for i in range(models[0].ngeom)
-        if models[0].geom(i).name.startswith(("support", "hull"))
-        and not models[0].geom(i).name.startswith("hulldrag")
+        m0.actuator(i).name for i in range(m0.nu) if m0.actuator(i).name[:4] in ("supp", "hull")
     ]
     assert len(names) >= 16
+    n = 2 * SnakeParams().n_modules
+    for m in models:
+        assert pressure_count(m) == n and m.nu == n + len(names)
+        assert np.all(m.actuator_gainprm[n:, 0] == 0.0)  # no control reaches them
     for name in names:
-        a, b = models[0].geom(name).solref, models[1].geom(name).solref
-        np.testing.assert_allclose(b, a, rtol=1e-9, err_msg=name)
+        a, b = m0.actuator(name), models[1].actuator(name)
+        np.testing.assert_array_equal(b.biasprm, a.biasprm, err_msg=name)
+        assert a.biasprm[1] < 0.0 and a.biasprm[2] <= 0.0 and a.forcerange[0] == 0.0
+        np.testing.assert_allclose(models[1].site(name).pos, m0.site(name).pos, atol=1e-12)

@@ -20,7 +20,7 @@ from softsnake_mj import (
     reference_from_qpos,
     simulate,
 )
-from softsnake_mj.model import default_models, model_paths
+from softsnake_mj.model import default_models, model_paths, pressure_count
 from softsnake_mj.model.assemble import probe_model
 
 FLOAT_Z = 0.0114  # m: the reference's floating base height (SPEC facts), a start near rest
@@ -147,7 +147,7 @@ def test_committed_models_are_current_and_load(water: str) -> None:
     for path in (robot, scene):
         assert path.read_text() == files[path.name], "models/ is stale: python -m softsnake_mj"
     model = mujoco.MjModel.from_xml_path(str(scene))
-    assert model.nu == 2 * SnakeParams().n_modules
+    assert pressure_count(model) == 2 * SnakeParams().n_modules
     inline = mujoco.MjModel.from_xml_string(
         build_mjcf(SnakeParams(), WaterParams(), MjcfOptions(water=water))
     )

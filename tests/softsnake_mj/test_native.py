@@ -29,8 +29,6 @@ def _fall(coef: NativeCoefficients | None, seconds: float = 0.2):
 @pytest.mark.parametrize(
     ("field", "value"),
     [
-        ("impedance", 0.0),
-        ("impedance", 1.0),
         ("drag_sphere_radius", 0.0),
         ("blunt_drag", -1.0),
         ("blunt_drag", float("inf")),
@@ -84,15 +82,17 @@ def _limit(water: str, integrator: str) -> float:
 
 
 def test_native_timestep_derivation() -> None:
-    """implicitfast evaluates a soft contact's spring-damper at the start of the step, so the
-    native heave mode has the explicit limit of the points one (the same k_w, c_w on the
-    62 floating points); the default native step is then min(SAFETY_NATIVE * limit, the
-    relaxation cap eta / K / 10 = 4.7 ms) = 4.7 ms, rounded down to 1/240 s. Under
-    "discrete" the tendons and the contacts are implicit: no limit at all for native, while
-    the points support (an applied force) keeps its explicit limit."""
+    """The native support's actuators are the points law's spring-damper on the same 62
+    floating points: under Euler (the default) both are explicit, so the native heave mode has
+    the points one's limit, and the default native step is min(SAFETY_NATIVE * limit, the
+    relaxation cap eta / K / 10 = 4.7 ms) = 4.7 ms, rounded down to 1/240 s. implicitfast
+    takes the actuators' damping into its velocity derivatives (a larger limit than the
+    points', whose support stays an applied force); "discrete" their stiffness too: no limit
+    at all for native, while the points support keeps its explicit limit."""
     p, w = SnakeParams(), WaterParams()
-    points, native = _limit("points", "implicitfast"), _limit("native", "implicitfast")
+    points, native = _limit("points", "implicitfast"), _limit("native", "Euler")
     assert native == pytest.approx(points, rel=1e-6)
+    assert _limit("native", "implicitfast") > 1.1 * points
     cap = p.damping / p.stiffness / RELAXATION_STEPS
     assert SAFETY_NATIVE * native > cap
     assert derive_timestep(p, w, MjcfOptions(water="native")) == pytest.approx(1 / 240, rel=1e-12)
@@ -100,9 +100,9 @@ def test_native_timestep_derivation() -> None:
     assert _limit("points", "discrete") == pytest.approx(points, rel=1e-6)
 
 
-def test_discrete_contacts_float_at_a_large_step() -> None:
+def test_discrete_support_floats_at_a_large_step() -> None:
     """With integrator "discrete" the drop settles to the exact float at 1/30 s, 4.9 times
-    implicitfast's limit (the contact rows are implicit): weight carried within 2 % by the 62
+    Euler's limit (the support actuators are implicit): weight carried within 2 % by the 62
     floating points, the base at the reference's float height within 1 % of the depth."""
     sc = scenarios.drop()
     tr = simulate(sc, MjcfOptions(water="native", integrator="discrete", timestep=1 / 30))

@@ -156,18 +156,14 @@ def test_points_forces_follow_the_law() -> None:
 
 
 def test_native_forces_are_mujocos() -> None:
-    """The native per-point forces add up to MuJoCo's own: the contact forces (vertical) and
-    the fluid force on the free joint (qfrc_fluid of the translational dofs is the total)."""
+    """The native per-point forces add up to MuJoCo's own: the support actuators' and the
+    fluid's generalised forces on the free joint's translations (world frame: the totals;
+    the pressure actuators act on the chain's joints alone)."""
     snake = _swimming_snake("native")
     m, d = snake.model, snake.data
     mujoco.mj_forward(m, d)
     per_point = snake.native_point_forces()
-    contact = np.zeros(3)
-    c6 = np.zeros(6)
-    for i in range(d.ncon):
-        mujoco.mj_contactForce(m, d, i, c6)
-        contact += d.contact[i].frame.reshape(3, 3).T @ c6[:3]
-    total = contact + d.qfrc_fluid[0:3]
+    total = d.qfrc_actuator[0:3] + d.qfrc_fluid[0:3]
     # Exact to rounding: SnakeModel strips the spheres' added mass (water.strip_added_mass),
     # so MuJoCo's fluid force is the blunt drag alone, as the per-point report assumes.
     assert np.all(m.geom_fluid[m.geom_fluid[:, 0] > 0, 6:12] == 0.0)

@@ -1,4 +1,4 @@
-"""The native approximation of the volume law (MuJoCo's contacts and ellipsoid fluid model).
+"""The native approximation of the volume law (MuJoCo's actuators and inertia-box fluid model).
 
 Asserted only what its construction makes physics predict: the float (the linearised spring's
 force is the buoyancy at the floating depth), the small-motion frequencies (its stiffnesses are
@@ -17,7 +17,7 @@ import pytest
 
 from custom_model import scenarios
 from custom_model.water.volume import hull_section
-from softsnake_mj.model import build_mjcf, compile_model
+from softsnake_mj.model import build_mjcf, compile_model, pressure_count
 from softsnake_mj.options import MjcfOptions
 from softsnake_mj.simulate import SnakeModel, simulate
 from softsnake_mj.water.volume_native import volume_native_coefficients
@@ -38,12 +38,10 @@ from .test_volume import history
 NATIVE = MjcfOptions(water="native")
 
 
-def contact_force_z(snake: SnakeModel) -> float:
-    """Total vertical force of the frictionless support contacts [N] (after mj_forward)."""
-    d = snake.data
-    n = d.ncon
-    force = d.contact.frame[:n, 0:3] * d.efc_force[d.contact.efc_address[:n]][:, None]
-    return float(force[:, 2].sum())
+def support_force_z(snake: SnakeModel) -> float:
+    """Total vertical force of the support actuators [N] (after mj_forward): their generalised
+    force on the free joint's z (the pressure actuators act on the chain's joints alone)."""
+    return float(snake.data.qfrc_actuator[2])
 
 
 def box_of(model: mujoco.MjModel, body: int) -> np.ndarray:
@@ -104,7 +102,7 @@ def test_native_drag_is_the_laws_per_axis_drag_in_any_direction(direction):
 def test_native_drop_floats_at_the_depth_with_support_equal_to_weight():
     """By construction the springs carry rho g A(d0) l at d0: the depth to 1 % of the draft
     (measured 5e-13 m) and the support = weight to 0.1 % once at rest, both in MuJoCo's own
-    contact forces and in the Trajectory's water force (the readout's totals)."""
+    support forces and in the Trajectory's water force (the readout's totals)."""
     scenario = scenarios.drop(water=WATER, duration=4.0)
     traj = simulate(scenario, NATIVE)
     d0 = floating_depth()
@@ -114,15 +112,17 @@ def test_native_drop_floats_at_the_depth_with_support_equal_to_weight():
     assert np.abs(traj.water_force[-1, :2]).max() < 1e-3 * PARAMS.weight
     assert traj.slice_force is None  # the law does not act: no slice fields
     snake = SnakeModel.build(scenario, NATIVE)
-    snake.advance(np.zeros((int(round(4.0 / snake.model.opt.timestep)), snake.model.nu)), 0.0)
+    n_steps = int(round(4.0 / snake.model.opt.timestep))
+    snake.advance(np.zeros((n_steps, pressure_count(snake.model))), 0.0)
     mujoco.mj_forward(snake.model, snake.data)
-    assert contact_force_z(snake) == pytest.approx(PARAMS.weight, rel=1e-3)
+    assert support_force_z(snake) == pytest.approx(PARAMS.weight, rel=1e-3)
 
 
 @pytest.mark.parametrize("mode", ["heave", "roll"])
 def test_native_small_motion_frequencies(mode: str):
-    """Within 10 % (the issue's MuJoCo bound): the stiffnesses are the waterplane's, softened
-    only by the contacts' compliance (d A / A_hat, measured -0.2 % heave, -1.1 % roll)."""
+    """Within 10 % (the issue's MuJoCo bound): the stiffnesses are the waterplane's (the
+    support actuators are exact springs; the contacts before them were softer, measured
+    -0.2 % heave, -1.1 % roll)."""
     d = floating_depth(UNDAMPED)
     sec = hull_section(np.array([d]), UNDAMPED.hull_radius)
     rho_g = UNDAMPED.density * PARAMS.gravity
@@ -166,7 +166,7 @@ def test_native_terminal_speeds(axis: str):
 
 
 def test_native_readout_totals_are_mujocos_own():
-    """The Trajectory's per-point native forces sum to MuJoCo's contact and fluid totals,
+    """The Trajectory's per-point native forces sum to MuJoCo's support and fluid totals,
     also with 12 links per module, where some bodies carry no skin point."""
     # (a given step: the state is only read, and deriving the step of 12 links is slow)
     options = MjcfOptions(water="native", links_per_module=12, timestep=1 / 300)
@@ -174,8 +174,7 @@ def test_native_readout_totals_are_mujocos_own():
     d = snake.data
     d.qvel[:] = np.random.default_rng(0).normal(0.0, 0.05, snake.model.nv)
     mujoco.mj_forward(snake.model, d)
-    assert d.ncon > 0
-    n = d.ncon
-    contacts = (d.contact.frame[:n, 0:3] * d.efc_force[d.contact.efc_address[:n]][:, None]).sum(0)
+    assert support_force_z(snake) > 0.5 * PARAMS.weight  # the supports push
     total = snake.native_point_forces().sum(axis=0)
-    np.testing.assert_allclose(total, contacts + d.qfrc_fluid[0:3], rtol=1e-10, atol=1e-12)
+    expected = d.qfrc_actuator[0:3] + d.qfrc_fluid[0:3]  # the free joint's: world totals
+    np.testing.assert_allclose(total, expected, rtol=1e-10, atol=1e-12)
