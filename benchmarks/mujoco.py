@@ -42,6 +42,7 @@ from mujoco import rollout  # noqa: E402
 
 from custom_model import scenarios  # noqa: E402
 from softsnake_mj import MjcfOptions, simulate  # noqa: E402
+from softsnake_mj.model.controls import full_controls  # noqa: E402
 from softsnake_mj.options import LEGACY_MECHANISM  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 
@@ -83,11 +84,10 @@ def batch_native(sc, options: MjcfOptions) -> float:
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     state = np.empty(mujoco.mj_stateSize(m, spec))
     mujoco.mj_getState(m, snake.data, state, spec)
-    ctrl = snake.controls(np.arange(n) * dt)
-    # Vary the gait phase across the batch so the rollouts differ.
+    # Vary the gait phase across the batch so the rollouts differ (the pressures, padded
+    # with the native support's control-free actuators: softsnake_mj.model.controls).
     phases = np.linspace(0.0, 2.0, BATCH)
-    controls = np.stack([snake.controls(np.arange(n) * dt + ph) for ph in phases])
-    del ctrl
+    controls = np.stack([full_controls(m, snake.controls(np.arange(n) * dt + ph)) for ph in phases])
     datas = [mujoco.MjData(m) for _ in range(THREADS)]
     init = np.tile(state, (BATCH, 1))
     rollout.rollout(m, datas, init[:1], controls[:1, :10])  # warm up the pool

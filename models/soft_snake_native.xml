@@ -54,18 +54,6 @@
       <geom name="capsule15" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
       <site name="act1_15" class="actuator_site" pos="0.0125 0 0" />
       <site name="act2_15" class="actuator_site" pos="-0.0125 0 0" />
-      <site name="skin150" class="skin" pos="0.0125 0 0" />
-      <site name="skin151" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-      <site name="skin152" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-      <site name="skin153" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-      <site name="skin154" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-      <site name="skin155" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-      <site name="skin156" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-      <site name="skin157" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-      <site name="skin158" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-      <site name="skin159" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-      <site name="support15_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-      <site name="support15_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
       <geom name="drag15" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
       <body name="link14" pos="0 0 -0.015">
         <joint name="hinge15" class="hinge_rev" />
@@ -74,18 +62,8 @@
         <geom name="capsule14" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
         <site name="act1_14" class="actuator_site" pos="0.0125 0 0" />
         <site name="act2_14" class="actuator_site" pos="-0.0125 0 0" />
-        <site name="skin140" class="skin" pos="0.0125 0 2.6645352591e-17" />
-        <site name="skin141" class="skin" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" />
-        <site name="skin142" class="skin" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" />
-        <site name="skin143" class="skin" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" />
-        <site name="skin144" class="skin" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" />
-        <site name="skin145" class="skin" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" />
-        <site name="skin146" class="skin" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-        <site name="skin147" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-        <site name="skin148" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-        <site name="skin149" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-        <site name="support14_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-        <site name="support14_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+        <site name="support14_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+        <site name="support14_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
         <geom name="drag14" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
         <body name="link13" pos="0 0 -0.015">
           <joint name="hinge14" class="hinge_rev" />
@@ -94,18 +72,6 @@
           <geom name="capsule13" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
           <site name="act1_13" class="actuator_site" pos="0.0125 0 0" />
           <site name="act2_13" class="actuator_site" pos="-0.0125 0 0" />
-          <site name="skin130" class="skin" pos="0.0125 0 0" />
-          <site name="skin131" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-          <site name="skin132" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-          <site name="skin133" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-          <site name="skin134" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-          <site name="skin135" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-          <site name="skin136" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-          <site name="skin137" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-          <site name="skin138" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-          <site name="skin139" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-          <site name="support13_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-          <site name="support13_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
           <geom name="drag13" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
           <body name="link12" pos="0 0 -0.015">
             <joint name="hinge13" class="hinge_rev" />
@@ -114,18 +80,8 @@
             <geom name="capsule12" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
             <site name="act1_12" class="actuator_site" pos="0.0125 0 0" />
             <site name="act2_12" class="actuator_site" pos="-0.0125 0 0" />
-            <site name="skin120" class="skin" pos="0.0125 0 2.6645352591e-17" />
-            <site name="skin121" class="skin" pos="0.0101127124297 0.00734731565366 2.6645352591e-17" />
-            <site name="skin122" class="skin" pos="0.00386271242969 0.0118882064537 2.6645352591e-17" />
-            <site name="skin123" class="skin" pos="-0.00386271242969 0.0118882064537 2.6645352591e-17" />
-            <site name="skin124" class="skin" pos="-0.0101127124297 0.00734731565366 2.6645352591e-17" />
-            <site name="skin125" class="skin" pos="-0.0125 1.53080849893e-18 2.6645352591e-17" />
-            <site name="skin126" class="skin" pos="-0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-            <site name="skin127" class="skin" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-            <site name="skin128" class="skin" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-            <site name="skin129" class="skin" pos="0.0101127124297 -0.00734731565366 2.6645352591e-17" />
-            <site name="support12_7" class="support" pos="-0.00386271242969 -0.0118882064537 2.6645352591e-17" />
-            <site name="support12_8" class="support" pos="0.00386271242969 -0.0118882064537 2.6645352591e-17" />
+            <site name="support12_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+            <site name="support12_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
             <geom name="drag12" class="drag" pos="-1.95156391047e-18 -0.0118882064537 2.6645352591e-17" fluidcoef="31.8309886184 0 0 0 0" />
             <body name="link11" pos="0 0 -0.015">
               <joint name="hinge12" class="hinge_rev" />
@@ -134,18 +90,6 @@
               <geom name="capsule11" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
               <site name="act1_11" class="actuator_site" pos="0.0125 0 0" />
               <site name="act2_11" class="actuator_site" pos="-0.0125 0 0" />
-              <site name="skin110" class="skin" pos="0.0125 0 0" />
-              <site name="skin111" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-              <site name="skin112" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-              <site name="skin113" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-              <site name="skin114" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-              <site name="skin115" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-              <site name="skin116" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-              <site name="skin117" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-              <site name="skin118" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-              <site name="skin119" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-              <site name="support11_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-              <site name="support11_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
               <geom name="drag11" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
               <body name="link10" pos="0 0 -0.015">
                 <joint name="hinge11" class="hinge_rev" />
@@ -154,18 +98,8 @@
                 <geom name="capsule10" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                 <site name="act1_10" class="actuator_site" pos="0.0125 0 0" />
                 <site name="act2_10" class="actuator_site" pos="-0.0125 0 0" />
-                <site name="skin100" class="skin" pos="0.0125 0 0" />
-                <site name="skin101" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                <site name="skin102" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                <site name="skin103" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                <site name="skin104" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                <site name="skin105" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                <site name="skin106" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                <site name="skin107" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                <site name="skin108" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                <site name="skin109" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                <site name="support10_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                <site name="support10_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                <site name="support10_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                <site name="support10_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                 <geom name="drag10" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                 <body name="link9" pos="0 0 -0.015">
                   <joint name="hinge10" class="hinge_rev" />
@@ -174,18 +108,6 @@
                   <geom name="capsule9" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                   <site name="act1_9" class="actuator_site" pos="0.0125 0 0" />
                   <site name="act2_9" class="actuator_site" pos="-0.0125 0 0" />
-                  <site name="skin90" class="skin" pos="0.0125 0 0" />
-                  <site name="skin91" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                  <site name="skin92" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                  <site name="skin93" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                  <site name="skin94" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                  <site name="skin95" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                  <site name="skin96" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                  <site name="skin97" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                  <site name="skin98" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                  <site name="skin99" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                  <site name="support9_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                  <site name="support9_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                   <geom name="drag9" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                   <body name="link8" pos="0 0 -0.015">
                     <joint name="hinge9" class="hinge_rev" />
@@ -194,18 +116,8 @@
                     <geom name="capsule8" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                     <site name="act1_8" class="actuator_site" pos="0.0125 0 0" />
                     <site name="act2_8" class="actuator_site" pos="-0.0125 0 0" />
-                    <site name="skin80" class="skin" pos="0.0125 0 0" />
-                    <site name="skin81" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                    <site name="skin82" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                    <site name="skin83" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                    <site name="skin84" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                    <site name="skin85" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                    <site name="skin86" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                    <site name="skin87" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                    <site name="skin88" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                    <site name="skin89" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                    <site name="support8_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                    <site name="support8_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                    <site name="support8_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                    <site name="support8_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                     <geom name="drag8" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                     <body name="link7" pos="0 0 -0.015">
                       <joint name="hinge8" class="hinge_rev" />
@@ -214,18 +126,6 @@
                       <geom name="capsule7" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                       <site name="act1_7" class="actuator_site" pos="0.0125 0 0" />
                       <site name="act2_7" class="actuator_site" pos="-0.0125 0 0" />
-                      <site name="skin70" class="skin" pos="0.0125 0 1.33226762955e-17" />
-                      <site name="skin71" class="skin" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" />
-                      <site name="skin72" class="skin" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" />
-                      <site name="skin73" class="skin" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" />
-                      <site name="skin74" class="skin" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" />
-                      <site name="skin75" class="skin" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" />
-                      <site name="skin76" class="skin" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-                      <site name="skin77" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-                      <site name="skin78" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-                      <site name="skin79" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-                      <site name="support7_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-                      <site name="support7_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
                       <geom name="drag7" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
                       <body name="link6" pos="0 0 -0.015">
                         <joint name="hinge7" class="hinge_rev" />
@@ -234,18 +134,8 @@
                         <geom name="capsule6" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                         <site name="act1_6" class="actuator_site" pos="0.0125 0 0" />
                         <site name="act2_6" class="actuator_site" pos="-0.0125 0 0" />
-                        <site name="skin60" class="skin" pos="0.0125 0 1.33226762955e-17" />
-                        <site name="skin61" class="skin" pos="0.0101127124297 0.00734731565366 1.33226762955e-17" />
-                        <site name="skin62" class="skin" pos="0.00386271242969 0.0118882064537 1.33226762955e-17" />
-                        <site name="skin63" class="skin" pos="-0.00386271242969 0.0118882064537 1.33226762955e-17" />
-                        <site name="skin64" class="skin" pos="-0.0101127124297 0.00734731565366 1.33226762955e-17" />
-                        <site name="skin65" class="skin" pos="-0.0125 1.53080849893e-18 1.33226762955e-17" />
-                        <site name="skin66" class="skin" pos="-0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-                        <site name="skin67" class="skin" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-                        <site name="skin68" class="skin" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-                        <site name="skin69" class="skin" pos="0.0101127124297 -0.00734731565366 1.33226762955e-17" />
-                        <site name="support6_7" class="support" pos="-0.00386271242969 -0.0118882064537 1.33226762955e-17" />
-                        <site name="support6_8" class="support" pos="0.00386271242969 -0.0118882064537 1.33226762955e-17" />
+                        <site name="support6_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                        <site name="support6_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                         <geom name="drag6" class="drag" pos="-1.95156391047e-18 -0.0118882064537 1.33226762955e-17" fluidcoef="31.8309886184 0 0 0 0" />
                         <body name="link5" pos="0 0 -0.015">
                           <joint name="hinge6" class="hinge_rev" />
@@ -254,18 +144,6 @@
                           <geom name="capsule5" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                           <site name="act1_5" class="actuator_site" pos="0.0125 0 0" />
                           <site name="act2_5" class="actuator_site" pos="-0.0125 0 0" />
-                          <site name="skin50" class="skin" pos="0.0125 0 0" />
-                          <site name="skin51" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                          <site name="skin52" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                          <site name="skin53" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                          <site name="skin54" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                          <site name="skin55" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                          <site name="skin56" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                          <site name="skin57" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                          <site name="skin58" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                          <site name="skin59" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                          <site name="support5_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                          <site name="support5_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                           <geom name="drag5" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                           <body name="link4" pos="0 0 -0.015">
                             <joint name="hinge5" class="hinge_rev" />
@@ -274,18 +152,8 @@
                             <geom name="capsule4" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                             <site name="act1_4" class="actuator_site" pos="0.0125 0 0" />
                             <site name="act2_4" class="actuator_site" pos="-0.0125 0 0" />
-                            <site name="skin40" class="skin" pos="0.0125 0 0" />
-                            <site name="skin41" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                            <site name="skin42" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                            <site name="skin43" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                            <site name="skin44" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                            <site name="skin45" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                            <site name="skin46" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                            <site name="skin47" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                            <site name="skin48" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                            <site name="skin49" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                            <site name="support4_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                            <site name="support4_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                            <site name="support4_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                            <site name="support4_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                             <geom name="drag4" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                             <body name="link3" pos="0 0 -0.015">
                               <joint name="hinge4" class="hinge_rev" />
@@ -294,18 +162,6 @@
                               <geom name="capsule3" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                               <site name="act1_3" class="actuator_site" pos="0.0125 0 0" />
                               <site name="act2_3" class="actuator_site" pos="-0.0125 0 0" />
-                              <site name="skin30" class="skin" pos="0.0125 0 6.66133814775e-18" />
-                              <site name="skin31" class="skin" pos="0.0101127124297 0.00734731565366 6.66133814775e-18" />
-                              <site name="skin32" class="skin" pos="0.00386271242969 0.0118882064537 6.66133814775e-18" />
-                              <site name="skin33" class="skin" pos="-0.00386271242969 0.0118882064537 6.66133814775e-18" />
-                              <site name="skin34" class="skin" pos="-0.0101127124297 0.00734731565366 6.66133814775e-18" />
-                              <site name="skin35" class="skin" pos="-0.0125 1.53080849893e-18 6.66133814775e-18" />
-                              <site name="skin36" class="skin" pos="-0.0101127124297 -0.00734731565366 6.66133814775e-18" />
-                              <site name="skin37" class="skin" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" />
-                              <site name="skin38" class="skin" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" />
-                              <site name="skin39" class="skin" pos="0.0101127124297 -0.00734731565366 6.66133814775e-18" />
-                              <site name="support3_7" class="support" pos="-0.00386271242969 -0.0118882064537 6.66133814775e-18" />
-                              <site name="support3_8" class="support" pos="0.00386271242969 -0.0118882064537 6.66133814775e-18" />
                               <geom name="drag3" class="drag" pos="-1.95156391047e-18 -0.0118882064537 6.66133814775e-18" fluidcoef="31.8309886184 0 0 0 0" />
                               <body name="link2" pos="0 0 -0.015">
                                 <joint name="hinge3" class="hinge_rev" />
@@ -314,18 +170,8 @@
                                 <geom name="capsule2" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                                 <site name="act1_2" class="actuator_site" pos="0.0125 0 0" />
                                 <site name="act2_2" class="actuator_site" pos="-0.0125 0 0" />
-                                <site name="skin20" class="skin" pos="0.0125 0 0" />
-                                <site name="skin21" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                                <site name="skin22" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                                <site name="skin23" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                                <site name="skin24" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                                <site name="skin25" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                                <site name="skin26" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                                <site name="skin27" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                                <site name="skin28" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                                <site name="skin29" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                <site name="support2_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                                <site name="support2_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                                <site name="support2_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                                <site name="support2_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                                 <geom name="drag2" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                 <body name="link1" pos="0 0 -0.015">
                                   <joint name="hinge2" class="hinge_rev" />
@@ -334,18 +180,6 @@
                                   <geom name="capsule1" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                                   <site name="act1_1" class="actuator_site" pos="0.0125 0 0" />
                                   <site name="act2_1" class="actuator_site" pos="-0.0125 0 0" />
-                                  <site name="skin10" class="skin" pos="0.0125 0 0" />
-                                  <site name="skin11" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                                  <site name="skin12" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                                  <site name="skin13" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                                  <site name="skin14" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                                  <site name="skin15" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                                  <site name="skin16" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                                  <site name="skin17" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                                  <site name="skin18" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                                  <site name="skin19" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                  <site name="support1_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                                  <site name="support1_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                                   <geom name="drag1" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                   <body name="link0" pos="0 0 -0.015">
                                     <joint name="hinge1" class="hinge_rev" />
@@ -354,18 +188,8 @@
                                     <geom name="capsule0" class="link" fromto="0 0 0 0 0 0.0075" />
                                     <site name="act1_0" class="actuator_site" pos="0.0125 0 0" />
                                     <site name="act2_0" class="actuator_site" pos="-0.0125 0 0" />
-                                    <site name="skin0" class="skin" pos="0.0125 0 0" />
-                                    <site name="skin1" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                                    <site name="skin2" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                                    <site name="skin3" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                                    <site name="skin4" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                                    <site name="skin5" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                                    <site name="skin6" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                                    <site name="skin7" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                                    <site name="skin8" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                                    <site name="skin9" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                                    <site name="support0_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                                    <site name="support0_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                                    <site name="support0_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                                    <site name="support0_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                                     <geom name="drag0" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                                   </body>
                                 </body>
@@ -389,18 +213,8 @@
         <geom name="capsule16" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
         <site name="act1_16" class="actuator_site" pos="0.0125 0 0" />
         <site name="act2_16" class="actuator_site" pos="-0.0125 0 0" />
-        <site name="skin160" class="skin" pos="0.0125 0 0" />
-        <site name="skin161" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-        <site name="skin162" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-        <site name="skin163" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-        <site name="skin164" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-        <site name="skin165" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-        <site name="skin166" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-        <site name="skin167" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-        <site name="skin168" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-        <site name="skin169" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-        <site name="support16_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-        <site name="support16_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+        <site name="support16_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+        <site name="support16_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
         <geom name="drag16" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
         <body name="link17" pos="0 0 0.015">
           <joint name="slide17" class="slide" />
@@ -409,18 +223,6 @@
           <geom name="capsule17" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
           <site name="act1_17" class="actuator_site" pos="0.0125 0 0" />
           <site name="act2_17" class="actuator_site" pos="-0.0125 0 0" />
-          <site name="skin170" class="skin" pos="0.0125 0 0" />
-          <site name="skin171" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-          <site name="skin172" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-          <site name="skin173" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-          <site name="skin174" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-          <site name="skin175" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-          <site name="skin176" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-          <site name="skin177" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-          <site name="skin178" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-          <site name="skin179" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-          <site name="support17_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-          <site name="support17_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
           <geom name="drag17" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
           <body name="link18" pos="0 0 0.015">
             <joint name="slide18" class="slide" />
@@ -429,18 +231,8 @@
             <geom name="capsule18" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
             <site name="act1_18" class="actuator_site" pos="0.0125 0 0" />
             <site name="act2_18" class="actuator_site" pos="-0.0125 0 0" />
-            <site name="skin180" class="skin" pos="0.0125 0 0" />
-            <site name="skin181" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-            <site name="skin182" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-            <site name="skin183" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-            <site name="skin184" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-            <site name="skin185" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-            <site name="skin186" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-            <site name="skin187" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-            <site name="skin188" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-            <site name="skin189" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-            <site name="support18_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-            <site name="support18_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+            <site name="support18_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+            <site name="support18_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
             <geom name="drag18" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
             <body name="link19" pos="0 0 0.015">
               <joint name="slide19" class="slide" />
@@ -449,18 +241,6 @@
               <geom name="capsule19" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
               <site name="act1_19" class="actuator_site" pos="0.0125 0 0" />
               <site name="act2_19" class="actuator_site" pos="-0.0125 0 0" />
-              <site name="skin190" class="skin" pos="0.0125 0 0" />
-              <site name="skin191" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-              <site name="skin192" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-              <site name="skin193" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-              <site name="skin194" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-              <site name="skin195" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-              <site name="skin196" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-              <site name="skin197" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-              <site name="skin198" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-              <site name="skin199" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-              <site name="support19_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-              <site name="support19_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
               <geom name="drag19" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
               <body name="link20" pos="0 0 0.015">
                 <joint name="slide20" class="slide" />
@@ -469,18 +249,8 @@
                 <geom name="capsule20" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                 <site name="act1_20" class="actuator_site" pos="0.0125 0 0" />
                 <site name="act2_20" class="actuator_site" pos="-0.0125 0 0" />
-                <site name="skin200" class="skin" pos="0.0125 0 0" />
-                <site name="skin201" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                <site name="skin202" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                <site name="skin203" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                <site name="skin204" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                <site name="skin205" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                <site name="skin206" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                <site name="skin207" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                <site name="skin208" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                <site name="skin209" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                <site name="support20_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                <site name="support20_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                <site name="support20_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                <site name="support20_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                 <geom name="drag20" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                 <body name="link21" pos="0 0 0.015">
                   <joint name="slide21" class="slide" />
@@ -489,18 +259,6 @@
                   <geom name="capsule21" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                   <site name="act1_21" class="actuator_site" pos="0.0125 0 0" />
                   <site name="act2_21" class="actuator_site" pos="-0.0125 0 0" />
-                  <site name="skin210" class="skin" pos="0.0125 0 0" />
-                  <site name="skin211" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                  <site name="skin212" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                  <site name="skin213" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                  <site name="skin214" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                  <site name="skin215" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                  <site name="skin216" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                  <site name="skin217" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                  <site name="skin218" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                  <site name="skin219" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                  <site name="support21_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                  <site name="support21_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                   <geom name="drag21" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                   <body name="link22" pos="0 0 0.015">
                     <joint name="slide22" class="slide" />
@@ -509,18 +267,8 @@
                     <geom name="capsule22" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                     <site name="act1_22" class="actuator_site" pos="0.0125 0 0" />
                     <site name="act2_22" class="actuator_site" pos="-0.0125 0 0" />
-                    <site name="skin220" class="skin" pos="0.0125 0 0" />
-                    <site name="skin221" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                    <site name="skin222" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                    <site name="skin223" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                    <site name="skin224" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                    <site name="skin225" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                    <site name="skin226" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                    <site name="skin227" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                    <site name="skin228" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                    <site name="skin229" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                    <site name="support22_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                    <site name="support22_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                    <site name="support22_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                    <site name="support22_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                     <geom name="drag22" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                     <body name="link23" pos="0 0 0.015">
                       <joint name="slide23" class="slide" />
@@ -529,18 +277,6 @@
                       <geom name="capsule23" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                       <site name="act1_23" class="actuator_site" pos="0.0125 0 0" />
                       <site name="act2_23" class="actuator_site" pos="-0.0125 0 0" />
-                      <site name="skin230" class="skin" pos="0.0125 0 5.3290705182e-17" />
-                      <site name="skin231" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                      <site name="skin232" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                      <site name="skin233" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                      <site name="skin234" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                      <site name="skin235" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
-                      <site name="skin236" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                      <site name="skin237" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                      <site name="skin238" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                      <site name="skin239" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                      <site name="support23_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                      <site name="support23_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                       <geom name="drag23" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                       <body name="link24" pos="0 0 0.015">
                         <joint name="slide24" class="slide" />
@@ -549,18 +285,8 @@
                         <geom name="capsule24" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                         <site name="act1_24" class="actuator_site" pos="0.0125 0 0" />
                         <site name="act2_24" class="actuator_site" pos="-0.0125 0 0" />
-                        <site name="skin240" class="skin" pos="0.0125 0 5.3290705182e-17" />
-                        <site name="skin241" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                        <site name="skin242" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                        <site name="skin243" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                        <site name="skin244" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                        <site name="skin245" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
-                        <site name="skin246" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                        <site name="skin247" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                        <site name="skin248" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                        <site name="skin249" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                        <site name="support24_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                        <site name="support24_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                        <site name="support24_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                        <site name="support24_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                         <geom name="drag24" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                         <body name="link25" pos="0 0 0.015">
                           <joint name="slide25" class="slide" />
@@ -569,18 +295,6 @@
                           <geom name="capsule25" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                           <site name="act1_25" class="actuator_site" pos="0.0125 0 0" />
                           <site name="act2_25" class="actuator_site" pos="-0.0125 0 0" />
-                          <site name="skin250" class="skin" pos="0.0125 0 0" />
-                          <site name="skin251" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                          <site name="skin252" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                          <site name="skin253" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                          <site name="skin254" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                          <site name="skin255" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                          <site name="skin256" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                          <site name="skin257" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                          <site name="skin258" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                          <site name="skin259" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                          <site name="support25_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                          <site name="support25_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                           <geom name="drag25" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                           <body name="link26" pos="0 0 0.015">
                             <joint name="slide26" class="slide" />
@@ -589,18 +303,8 @@
                             <geom name="capsule26" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                             <site name="act1_26" class="actuator_site" pos="0.0125 0 0" />
                             <site name="act2_26" class="actuator_site" pos="-0.0125 0 0" />
-                            <site name="skin260" class="skin" pos="0.0125 0 0" />
-                            <site name="skin261" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                            <site name="skin262" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                            <site name="skin263" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                            <site name="skin264" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                            <site name="skin265" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                            <site name="skin266" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                            <site name="skin267" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                            <site name="skin268" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                            <site name="skin269" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                            <site name="support26_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                            <site name="support26_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
+                            <site name="support26_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                            <site name="support26_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                             <geom name="drag26" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                             <body name="link27" pos="0 0 0.015">
                               <joint name="slide27" class="slide" />
@@ -609,18 +313,6 @@
                               <geom name="capsule27" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                               <site name="act1_27" class="actuator_site" pos="0.0125 0 0" />
                               <site name="act2_27" class="actuator_site" pos="-0.0125 0 0" />
-                              <site name="skin270" class="skin" pos="0.0125 0 0" />
-                              <site name="skin271" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                              <site name="skin272" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                              <site name="skin273" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                              <site name="skin274" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                              <site name="skin275" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                              <site name="skin276" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                              <site name="skin277" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                              <site name="skin278" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                              <site name="skin279" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
-                              <site name="support27_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
-                              <site name="support27_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                               <geom name="drag27" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
                               <body name="link28" pos="0 0 0.015">
                                 <joint name="slide28" class="slide" />
@@ -629,18 +321,8 @@
                                 <geom name="capsule28" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                                 <site name="act1_28" class="actuator_site" pos="0.0125 0 0" />
                                 <site name="act2_28" class="actuator_site" pos="-0.0125 0 0" />
-                                <site name="skin280" class="skin" pos="0.0125 0 5.3290705182e-17" />
-                                <site name="skin281" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                                <site name="skin282" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                                <site name="skin283" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                                <site name="skin284" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                                <site name="skin285" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
-                                <site name="skin286" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                <site name="skin287" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                <site name="skin288" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                <site name="skin289" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                <site name="support28_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                <site name="support28_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
+                                <site name="support28_7" class="support" pos="-0.00386271242969 -0.0118882064537 0.0075" />
+                                <site name="support28_8" class="support" pos="0.00386271242969 -0.0118882064537 0.0075" />
                                 <geom name="drag28" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                                 <body name="link29" pos="0 0 0.015">
                                   <joint name="slide29" class="slide" />
@@ -649,18 +331,6 @@
                                   <geom name="capsule29" class="link" fromto="0 0 -0.0075 0 0 0.0075" />
                                   <site name="act1_29" class="actuator_site" pos="0.0125 0 0" />
                                   <site name="act2_29" class="actuator_site" pos="-0.0125 0 0" />
-                                  <site name="skin290" class="skin" pos="0.0125 0 5.3290705182e-17" />
-                                  <site name="skin291" class="skin" pos="0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                                  <site name="skin292" class="skin" pos="0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin293" class="skin" pos="-0.00386271242969 0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin294" class="skin" pos="-0.0101127124297 0.00734731565366 5.3290705182e-17" />
-                                  <site name="skin295" class="skin" pos="-0.0125 1.53080849893e-18 5.3290705182e-17" />
-                                  <site name="skin296" class="skin" pos="-0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                  <site name="skin297" class="skin" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin298" class="skin" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                  <site name="skin299" class="skin" pos="0.0101127124297 -0.00734731565366 5.3290705182e-17" />
-                                  <site name="support29_7" class="support" pos="-0.00386271242969 -0.0118882064537 5.3290705182e-17" />
-                                  <site name="support29_8" class="support" pos="0.00386271242969 -0.0118882064537 5.3290705182e-17" />
                                   <geom name="drag29" class="drag" pos="-1.95156391047e-18 -0.0118882064537 5.3290705182e-17" fluidcoef="31.8309886184 0 0 0 0" />
                                   <body name="link30" pos="0 0 0.015">
                                     <joint name="slide30" class="slide" />
@@ -669,16 +339,6 @@
                                     <geom name="capsule30" class="link" fromto="0 0 -0.0075 0 0 0" />
                                     <site name="act1_30" class="actuator_site" pos="0.0125 0 0" />
                                     <site name="act2_30" class="actuator_site" pos="-0.0125 0 0" />
-                                    <site name="skin300" class="skin" pos="0.0125 0 0" />
-                                    <site name="skin301" class="skin" pos="0.0101127124297 0.00734731565366 0" />
-                                    <site name="skin302" class="skin" pos="0.00386271242969 0.0118882064537 0" />
-                                    <site name="skin303" class="skin" pos="-0.00386271242969 0.0118882064537 0" />
-                                    <site name="skin304" class="skin" pos="-0.0101127124297 0.00734731565366 0" />
-                                    <site name="skin305" class="skin" pos="-0.0125 1.53080849893e-18 0" />
-                                    <site name="skin306" class="skin" pos="-0.0101127124297 -0.00734731565366 0" />
-                                    <site name="skin307" class="skin" pos="-0.00386271242969 -0.0118882064537 0" />
-                                    <site name="skin308" class="skin" pos="0.00386271242969 -0.0118882064537 0" />
-                                    <site name="skin309" class="skin" pos="0.0101127124297 -0.00734731565366 0" />
                                     <site name="support30_7" class="support" pos="-0.00386271242969 -0.0118882064537 0" />
                                     <site name="support30_8" class="support" pos="0.00386271242969 -0.0118882064537 0" />
                                     <geom name="drag30" class="drag" pos="-1.95156391047e-18 -0.0118882064537 0" fluidcoef="31.8309886184 0 0 0 0" />
@@ -913,66 +573,36 @@
     <general name="pressure22" class="actuator" tendon="actuator22" />
     <general name="pressure31" class="actuator" tendon="actuator31" />
     <general name="pressure32" class="actuator" tendon="actuator32" />
-    <general name="support0_7" class="support" site="support0_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support0_8" class="support" site="support0_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support1_7" class="support" site="support1_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support1_8" class="support" site="support1_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support2_7" class="support" site="support2_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support2_8" class="support" site="support2_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support3_7" class="support" site="support3_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support3_8" class="support" site="support3_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support4_7" class="support" site="support4_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support4_8" class="support" site="support4_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support5_7" class="support" site="support5_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support5_8" class="support" site="support5_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support6_7" class="support" site="support6_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support6_8" class="support" site="support6_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support7_7" class="support" site="support7_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support7_8" class="support" site="support7_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support8_7" class="support" site="support8_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support8_8" class="support" site="support8_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support9_7" class="support" site="support9_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support9_8" class="support" site="support9_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support10_7" class="support" site="support10_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support10_8" class="support" site="support10_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support11_7" class="support" site="support11_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support11_8" class="support" site="support11_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support12_7" class="support" site="support12_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support12_8" class="support" site="support12_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support13_7" class="support" site="support13_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support13_8" class="support" site="support13_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support14_7" class="support" site="support14_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support14_8" class="support" site="support14_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support15_7" class="support" site="support15_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support15_8" class="support" site="support15_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support16_7" class="support" site="support16_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support16_8" class="support" site="support16_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support17_7" class="support" site="support17_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support17_8" class="support" site="support17_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support18_7" class="support" site="support18_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support18_8" class="support" site="support18_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support19_7" class="support" site="support19_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support19_8" class="support" site="support19_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support20_7" class="support" site="support20_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support20_8" class="support" site="support20_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support21_7" class="support" site="support21_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support21_8" class="support" site="support21_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support22_7" class="support" site="support22_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support22_8" class="support" site="support22_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support23_7" class="support" site="support23_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support23_8" class="support" site="support23_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support24_7" class="support" site="support24_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support24_8" class="support" site="support24_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support25_7" class="support" site="support25_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support25_8" class="support" site="support25_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support26_7" class="support" site="support26_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support26_8" class="support" site="support26_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support27_7" class="support" site="support27_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support27_8" class="support" site="support27_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support28_7" class="support" site="support28_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support28_8" class="support" site="support28_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support29_7" class="support" site="support29_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
-    <general name="support29_8" class="support" site="support29_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
+    <general name="support0_7" class="support" site="support0_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support0_8" class="support" site="support0_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support2_7" class="support" site="support2_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support2_8" class="support" site="support2_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support4_7" class="support" site="support4_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support4_8" class="support" site="support4_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support6_7" class="support" site="support6_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support6_8" class="support" site="support6_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support8_7" class="support" site="support8_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support8_8" class="support" site="support8_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support10_7" class="support" site="support10_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support10_8" class="support" site="support10_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support12_7" class="support" site="support12_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support12_8" class="support" site="support12_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support14_7" class="support" site="support14_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support14_8" class="support" site="support14_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support16_7" class="support" site="support16_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support16_8" class="support" site="support16_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support18_7" class="support" site="support18_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support18_8" class="support" site="support18_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support20_7" class="support" site="support20_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support20_8" class="support" site="support20_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support22_7" class="support" site="support22_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support22_8" class="support" site="support22_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support24_7" class="support" site="support24_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support24_8" class="support" site="support24_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support26_7" class="support" site="support26_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support26_8" class="support" site="support26_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support28_7" class="support" site="support28_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
+    <general name="support28_8" class="support" site="support28_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -200 -2" />
     <general name="support30_7" class="support" site="support30_7" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
     <general name="support30_8" class="support" site="support30_8" refsite="surface" gear="0 0 1 0 0 0" biasprm="0 -100 -1" />
   </actuator>

@@ -1,12 +1,14 @@
-"""The native water on each link: lumped support actuators and fluid-drag spheres.
+"""The native water on the links: lumped support actuators and fluid-drag spheres.
 
-One support stands for the n points of one keel row on one body: a site at their centroid and
-a ``general`` actuator with a site transmission measured from the world's ``surface`` site,
-whose affine bias -n k_w (z - z_s) - n c_w dz/dt is clamped to [0, limit] (the points law's
-spring-damper that never pulls; the law is linear, so while its points are wet it gives their
-exact resultant force and moment). One drag sphere stands for the body's keel points. Only
-the keel rows carry a support: no other row ever wets in the validation envelope, and an
-actuator costs per step whether it pushes or not (``docs/mujoco.md``, "Water models").
+One support stands for the n points of one keel row on SUPPORT_LINKS consecutive bodies: a
+site at their straight-pose centroid, carried by the first of those bodies that carries
+points, and a ``general`` actuator with a site transmission measured from the world's
+``surface`` site, whose affine bias -n k_w (z - z_s) - n c_w dz/dt is clamped to [0, limit]
+(the points law's spring-damper that never pulls; the law is linear, so while its points are
+wet it gives their exact resultant force and moment). One drag sphere stands for each body's
+keel points. Only the keel rows carry a support: no other row ever wets in the validation
+envelope, and an actuator costs per step whether it pushes or not (``docs/mujoco.md``,
+"Water models").
 """
 
 from __future__ import annotations
@@ -20,32 +22,45 @@ from ..water.coefficients import NativeCoefficients
 from .geometry import ChainGeometry
 from .xmlfmt import vec
 
+# Bodies per support site. The chain is rigid out of its plane (its joints bend and stretch it
+# in the plane only), so lumping neighbours moves no support force vertically; a bend theta
+# between them moves the pair's centroid ~ h theta / 2 sideways (1 mm at the gaits' largest
+# link angle, 0.2 rad). Measured: the envelope's errors unchanged to 3 digits, 20 % less per
+# step than one support per body ("Water models").
+SUPPORT_LINKS = 2
+
 
 def native_groups(
-    skin_body: np.ndarray, n_sigma: int, keel: np.ndarray
+    skin_body: np.ndarray, n_sigma: int, keel: np.ndarray, links: int = SUPPORT_LINKS
 ) -> tuple[list[tuple[int, int, np.ndarray]], list[tuple[int, np.ndarray]]]:
-    """Lumping of the native water: (body, row, points) per support (the keel rows) and
+    """Lumping of the native water: (carrier body, row, points) per support (a keel row on
+    ``links`` consecutive bodies, carried by the first of them that carries points) and
     (body, points) per drag sphere (the body's points on the keel rows)."""
     idx = np.arange(skin_body.size)
     support, drag = [], []
-    for k in np.unique(skin_body):
-        on = idx[skin_body == k]
+    bodies = np.unique(skin_body)
+    for k in bodies:
+        keel_pts = idx[(skin_body == k) & np.isin(idx % n_sigma, keel)]
+        if keel_pts.size:
+            drag.append((int(k), keel_pts))
+    for group in np.unique(bodies // links):
+        on = idx[skin_body // links == group]
+        carrier = int(skin_body[on].min())
         for row in keel:
             pts = on[on % n_sigma == row]
             if pts.size:
-                support.append((int(k), row, pts))
-        keel_pts = on[np.isin(on % n_sigma, keel)]
-        if keel_pts.size:
-            drag.append((int(k), keel_pts))
+                support.append((carrier, int(row), pts))
     return support, drag
 
 
 @dataclass(frozen=True)
 class NativeLayout:
-    """Where a chain's native spheres sit: per body its (row, points) support groups, its
-    keel points (or None) and every skin point's straight-pose offset (P, 3) [m]."""
+    """Where a chain's native water sits: per carrier body its (row, points) support groups
+    and their sites' positions in it [m], per body its keel points (or None) and every skin
+    point's straight-pose offset (P, 3) [m] in its own body."""
 
     support: dict[int, list[tuple[int, np.ndarray]]]
+    support_pos: dict[tuple[int, int], np.ndarray]
     drag: dict[int, np.ndarray]
     skin_local: np.ndarray
 
@@ -54,9 +69,14 @@ class NativeLayout:
         skin_body, skin_local = geo.skin_layout()
         support, drag = native_groups(skin_body, geo.sigma.size, geo.keel)
         by_body: dict[int, list[tuple[int, np.ndarray]]] = {}
+        pos = {}
         for k, row, pts in support:
             by_body.setdefault(k, []).append((row, pts))
-        return cls(by_body, dict(drag), skin_local)
+            # in the carrier's frame: the straight chain's bodies sit 2 h apart along z
+            local = skin_local[pts].copy()
+            local[:, 2] += (skin_body[pts] - k) * 2 * geo.h
+            pos[(k, row)] = local.mean(axis=0)
+        return cls(by_body, pos, dict(drag), skin_local)
 
 
 def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoefficients) -> None:
@@ -69,9 +89,9 @@ def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoe
         coef.geoms(body, k)
         return
     local = layout.skin_local
-    for row, rows in layout.support.get(k, ()):
+    for row, _ in layout.support.get(k, ()):
         site = ET.SubElement(body, "site", {"name": f"support{k}_{row}", "class": "support"})
-        site.set("pos", vec(*local[rows].mean(axis=0)))
+        site.set("pos", vec(*layout.support_pos[(k, row)]))
     pts = layout.drag.get(k)
     # Every body gets its ellipsoid geom: a body without one would fall back to MuJoCo's
     # inertia-box fluid model (with N > 10 some nodes carry no skin ring): zero drag there.

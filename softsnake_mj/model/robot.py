@@ -152,14 +152,16 @@ def chain(
 ) -> ET.Element:
     """The nested link bodies from the root link ``root_k``: first the tail-side branch, then
     the head side (the body order :func:`softsnake_mj.model.root.joint_addresses` assumes);
-    ``native`` (its coefficients, with ``layout``) adds the native sites and geoms. Returns the
-    root body."""
+    ``native`` (its coefficients, with ``layout``) adds the native sites and geoms instead of
+    the skin sites (which cost a step ~4 %, and the native water does not read them). Returns
+    the root body."""
     skin_body, skin_local = geo.skin_layout()
 
     def add(parent: ET.Element, k: int) -> ET.Element:
         body = link_body(parent, k, geo, root_k)
-        skin_sites(body, k, skin_body, skin_local)
-        if native is not None:
+        if native is None:  # the native water's sites show where it acts instead
+            skin_sites(body, k, skin_body, skin_local)
+        else:
             native_geoms(body, k, layout, native)
         return body
 

@@ -30,13 +30,26 @@ SAFETY_NATIVE = 0.8  # the same for the native water (softer impact, see derive_
 STEP_RANGE = (1e-6, 0.05)  # s, where the limit is searched
 
 
-def keel_sites(
-    model: mujoco.MjModel, params: SnakeParams, water: WaterParams, links_per_module: int
-) -> list[int]:
-    """Site ids of the skin points on the keel rows (where the floating snake is supported)."""
+def keel_jacobians(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    params: SnakeParams,
+    water: WaterParams,
+    links_per_module: int,
+) -> np.ndarray:
+    """d z / d qvel (P_keel, nv) of the skin points on the keel rows (where the floating
+    snake is supported), each on its nearest link at its straight-pose offset (the skin sites
+    of the "points" model; the native model carries none)."""
     geo = chain_geometry(params, water, links_per_module)
-    obj = mujoco.mjtObj.mjOBJ_SITE
-    return [mujoco.mj_name2id(model, obj, f"skin{i}") for i in geo.keel_points()]
+    skin_body, skin_local = geo.skin_layout()
+    jacp = np.zeros((3, model.nv))
+    out = []
+    for i in geo.keel_points():
+        body = model.body(f"link{skin_body[i]}").id  # by name: root "middle" renumbers
+        point = data.xpos[body] + data.xmat[body].reshape(3, 3) @ skin_local[i]
+        mujoco.mj_jac(model, data, jacp, None, point, body)
+        out.append(jacp[2].copy())
+    return np.array(out)
 
 
 def tendon_jacobian(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
@@ -78,13 +91,8 @@ def _support(
     stiff, damp = np.zeros((model.nv, model.nv)), np.zeros((model.nv, model.nv))
     if mode == "none":
         return stiff, damp
-    jacp = np.zeros((3, model.nv))
-    for i in keel_sites(model, params, water, options.links_per_module):
-        mujoco.mj_jacSite(model, data, jacp, None, i)
-        jz = jacp[2]
-        stiff += k_w * np.outer(jz, jz)
-        damp += c_w * np.outer(jz, jz)
-    return stiff, damp
+    jz = keel_jacobians(model, data, params, water, options.links_per_module)
+    return stiff + k_w * jz.T @ jz, damp + c_w * jz.T @ jz
 
 
 def _dof_stiffness(model: mujoco.MjModel) -> np.ndarray:

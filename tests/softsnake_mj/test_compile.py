@@ -98,13 +98,18 @@ def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
 
 
 def test_classes_carry_the_shared_attributes() -> None:
-    """The 310 skin sites, the capsules, joints, tendons and actuators name a class and carry
-    only what differs between them (name and position)."""
+    """The 310 skin sites (the law's models; the native one carries its support sites
+    instead), the capsules, joints, tendons and actuators name a class and carry only what
+    differs between them (name and position)."""
     options = MjcfOptions(water="native", actuation="spatial", root="tail")  # spatial tendons
-    root = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), options))
-    skin = [s for s in root.iter("site") if s.get("name", "").startswith("skin")]
+    points = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), MjcfOptions(water="points")))
+    skin = [s for s in points.iter("site") if s.get("name", "").startswith("skin")]
     assert len(skin) == WaterParams().n_points(SnakeParams().n_modules)
     assert all(set(s.attrib) == {"name", "class", "pos"} for s in skin)
+    root = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), options))
+    assert not [s for s in root.iter("site") if s.get("name", "").startswith("skin")]
+    sites = [s for s in root.iter("site") if s.get("class") == "support"]
+    assert sites and all(set(s.attrib) in ({"name", "class", "pos"},) for s in sites)
     joints = root.find("worldbody").iter("joint")
     assert {e.get("class") for e in joints} == {"slide", "hinge"}
     assert {e.get("class") for e in root.find("tendon").iter("spatial")} == {"actuator"}
