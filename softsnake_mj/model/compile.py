@@ -17,6 +17,7 @@ from custom_model.params import SnakeParams, WaterParams
 
 from ..options import MjcfOptions
 from .assemble import model_tree, native_water
+from .controls import pressure_count
 from .hull_native import HullNative
 from .robot import robot_tree
 from .scene import SceneStyle, scene_tree
@@ -84,9 +85,15 @@ def strip_added_mass(model: mujoco.MjModel) -> None:
 
 def prepare(model: mujoco.MjModel) -> mujoco.MjModel:
     """What every stepped model gets after compilation: no added mass, no autoreset
-    (divergence must stop the run with its time, not silently restart it from qpos0)."""
+    (divergence must stop the run with its time, not silently restart it from qpos0) and,
+    under the native water, dense Jacobians: it has no constraint rows (its support is
+    actuators), and MuJoCo's dense path is then the cheaper one (measured 0-5 % a step on
+    the points' native model, 5-9 % on the volume's). Not in the MJCF: MuJoCo Warp takes
+    sparse Jacobians only beyond 60 dofs (``softsnake_mj.warp`` resets it)."""
     strip_added_mass(model)
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    if pressure_count(model) < model.nu:  # the native support's actuators
+        model.opt.jacobian = mujoco.mjtJacobian.mjJAC_DENSE
     return model
 
 

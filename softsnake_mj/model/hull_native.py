@@ -22,18 +22,21 @@ from custom_model.params import SnakeParams, WaterParams
 from ..options import MjcfOptions
 from ..water.volume_native import FLUID_BODY_MASS, VolumeNativeCoefficients
 from .geometry import ChainGeometry
+from .native import SUPPORT_LINKS
 from .xmlfmt import num, vec
 
 
 @dataclass(frozen=True)
 class HullNative:
-    """The native volume water of one chain: coefficients, hull offset e [m] and each body's
-    segment centre [m] (along its z) and length [m]."""
+    """The native volume water of one chain: coefficients, hull offset e [m], each body's
+    segment centre [m] (along its z) and length [m], and the node spacing 2 h [m] (the
+    straight chain's bodies sit that far apart along z)."""
 
     coef: VolumeNativeCoefficients
     hull_offset: float
     centres: np.ndarray
     lengths: np.ndarray
+    spacing: float
 
     @classmethod
     def of(
@@ -42,7 +45,19 @@ class HullNative:
         z0 = np.full(geo.nb, -geo.h)
         z1 = np.full(geo.nb, geo.h)
         z0[0], z1[-1] = 0.0, 0.0
-        return cls(coef, hull_offset, 0.5 * (z0 + z1), z1 - z0)
+        return cls(coef, hull_offset, 0.5 * (z0 + z1), z1 - z0, 2 * geo.h)
+
+    def support_groups(self) -> list[tuple[int, float, float]]:
+        """(carrier body, segment length [m], segment centre in the carrier [m]) of each
+        support group: SUPPORT_LINKS consecutive bodies (``softsnake_mj.model.native``; the
+        chain is rigid out of its plane), carried by the first."""
+        out = []
+        for first in range(0, self.lengths.size, SUPPORT_LINKS):
+            ks = np.arange(first, min(first + SUPPORT_LINKS, self.lengths.size))
+            length = float(self.lengths[ks].sum())
+            centre = self.centres[ks] + (ks - first) * self.spacing
+            out.append((first, length, float(self.lengths[ks] @ centre / length)))
+        return out
 
     # what the shared native defaults read (softsnake_mj.model.defaults.native_defaults)
     @property
@@ -50,22 +65,26 @@ class HullNative:
         return self.coef.drag_sphere_radius
 
     def geoms(self, body: ET.Element, k: int) -> None:
-        """Link k's support sites ``hull{k}_c``, ``hull{k}_l``, ``hull{k}_r`` (their
-        actuators: :meth:`supports`) and its inert ellipsoid-model geom ``hulldrag{k}``."""
-        c, zc = self.coef, self.centres[k]
-        for tag, x in (("c", 0.0), ("l", c.lateral_offset), ("r", -c.lateral_offset)):
-            site = ET.SubElement(body, "site", {"name": f"hull{k}_{tag}", "class": "support"})
-            site.set("pos", vec(x, c.contact_height, zc))
+        """Link k's inert ellipsoid-model geom ``hulldrag{k}`` and, on a carrier, its group's
+        support sites ``hull{k}_c``, ``hull{k}_l``, ``hull{k}_r`` (their actuators:
+        :meth:`supports`)."""
+        c = self.coef
+        for carrier, _, zc in self.support_groups():
+            if carrier != k:
+                continue
+            for tag, x in (("c", 0.0), ("l", c.lateral_offset), ("r", -c.lateral_offset)):
+                site = ET.SubElement(body, "site", {"name": f"hull{k}_{tag}", "class": "support"})
+                site.set("pos", vec(x, c.contact_height, zc))
         # Inert ellipsoid-model geom: switches the link's own inertia-box drag off.
         inert = ET.SubElement(body, "geom", {"name": f"hulldrag{k}", "class": "drag"})
         inert.set("fluidcoef", "0 0 0 0 0")
 
     def supports(self) -> list[tuple[str, float, float]]:
-        """(site, stiffness [N/m], damping [N s/m]) of each support actuator: per body, half
-        the waterplane stiffness K = (K / l) l at the centre and a quarter at each side, the
-        heave damping at the centre and the roll damping at the sides."""
+        """(site, stiffness [N/m], damping [N s/m]) of each support actuator: per group of
+        length l, half the waterplane stiffness K = (K / l) l at the centre and a quarter at
+        each side, the heave damping at the centre and the roll damping at the sides."""
         c, out = self.coef, []
-        for k, length in enumerate(self.lengths):
+        for k, length, _ in self.support_groups():
             stiff = c.stiffness * length
             out += [
                 (f"hull{k}_c", 0.5 * stiff, c.damping_centre * length),

@@ -80,6 +80,7 @@ class WarpBatch:
         self.max_speed = float(max_speed)
         host = copy.copy(model)
         host.opt.disableflags &= ~int(HOST_ONLY_FLAGS)
+        host.opt.jacobian = mujoco.mjtJacobian.mjJAC_AUTO  # MJWarp: sparse beyond 60 dofs
         ncon = nconmax or contact_capacity(host)
         rows = max(1, -(-data.nefc // data.ncon)) if data.ncon else 1
         with wp.ScopedDevice(self.device):

@@ -1,9 +1,9 @@
 """What the native volume water applied, as per-skin-point forces (the Trajectory's map).
 
-Each body's support-actuator force (vertical) is shared equally by the skin points it
-carries (nearest
-node body, ``ChainGeometry.skin_layout``; a body that carries none, with more than 10 links
-per module, hands it to the nearest body that does). MuJoCo's fluid force has no per-body
+Each support group's actuator force (vertical; SUPPORT_LINKS bodies, ``model.native``) is
+shared equally by the skin points its bodies carry (nearest node body,
+``ChainGeometry.skin_layout``; a group that carries none, with more than 10 links per module,
+hands it to the nearest body that does). MuJoCo's fluid force has no per-body
 readout: its total (the free joint's translational ``qfrc_fluid``, world frame: the sum of
 every fluid force on the chain) is shared equally by all skin points. The totals are MuJoCo's
 own; the map of the drag is not (docs/volume.md, "MuJoCo").
@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from ..model.geometry import ChainGeometry
+from ..model.native import SUPPORT_LINKS
 
 SITE_TAGS = ("c", "l", "r")  # the support sites of softsnake_mj.model.hull_native
 
@@ -33,9 +34,14 @@ class HullNativeReadout:
         act = mujoco.mjtObj.mjOBJ_ACTUATOR
         self.share = np.zeros((model.nu, n_pts))
         carriers = np.unique(skin_body)  # with N > 10 some bodies carry no skin point
-        for k in range(geometry.nb):
-            nearest = carriers[np.argmin(np.abs(carriers - k))]
-            pts = np.flatnonzero(skin_body == nearest)
+        group = np.arange(geometry.nb) // SUPPORT_LINKS  # the support groups (model.native)
+        for k in range(0, geometry.nb, SUPPORT_LINKS):
+            # the points of the group's bodies, or of the body nearest to it that has some
+            members = np.flatnonzero(group == group[k])
+            pts = np.flatnonzero(np.isin(skin_body, members))
+            if not pts.size:
+                nearest = carriers[np.argmin(np.abs(carriers - k))]
+                pts = np.flatnonzero(skin_body == nearest)
             for tag in SITE_TAGS:
                 aid = mujoco.mj_name2id(model, act, f"hull{k}_{tag}")
                 if aid >= 0:

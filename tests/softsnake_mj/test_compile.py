@@ -64,7 +64,7 @@ def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
     the robot; kept gzipped in tests/softsnake_mj/data) and today's build of its options
     compile to the same model, every numeric field bit for bit (under "native" all but its
     support, which is made of actuators now); compile_model is that model with the added
-    mass stripped and autoreset disabled, nothing else."""
+    mass stripped, autoreset disabled and, under "native", dense Jacobians, nothing else."""
     old_text = gzip.decompress((DATA / f"soft_snake_{water}_v1.xml.gz").read_bytes()).decode()
     old = mujoco.MjModel.from_xml_string(old_text)
     # the numpy law path: the compiled one only adds its plugin instance to the same model;
@@ -88,6 +88,8 @@ def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
     for name in ("timestep", "integrator", "density", "viscosity", "gravity", "disableflags"):
         np.testing.assert_array_equal(getattr(old.opt, name), getattr(new.opt, name), name)
     stepped = compile_model(p, w, o)
+    dense = int(mujoco.mjtJacobian.mjJAC_DENSE)
+    assert (stepped.opt.jacobian == dense) == (water == "native") and new.opt.jacobian != dense
     ellipsoid = new.geom_fluid[:, 0] > 0
     expected = new.geom_fluid.copy()
     expected[ellipsoid, 6:12] = 0.0
