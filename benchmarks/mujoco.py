@@ -12,10 +12,11 @@ On the paper's gait 1 from its floating start, all ratios measured in one run:
   1/60 s;
 for each: single thread ``softsnake_mj.simulate`` end to end on the whole gait 1 (37.7 s, outputs
 at 30 Hz) and the bare step loop over 4 s (steps per second, real-time factor = simulated /
-wall time; the best of REPEATS runs each, as ``timeit`` reports); and a batch of 8 rollouts of
-4 s on 2 threads: ``mujoco.rollout`` wherever the step is Python-free (native, none, the
-plugin), else 2 Python threads stepping their own models. Aggregate real-time factor =
-rollouts * simulated time / wall time.
+wall time; the best of REPEATS runs each, as ``timeit`` reports); the same batch of 8
+rollouts of 4 s that follows on one thread ("1 thread": MuJoCo's step alone, no Python per
+step), wherever the step is Python-free (native, none, the plugin); and that batch on 2
+threads: ``mujoco.rollout`` wherever the step is Python-free, else 2 Python threads stepping
+their own models. Aggregate real-time factor = rollouts * simulated time / wall time.
 Targets on 2 cores (issue 12): default path >= 50x; native >= 100x single-threaded and >= 150x
 batched. The machine may be shared: the numbers are wall-clock and say nothing about other
 loads.
@@ -76,7 +77,7 @@ def single(sc, options: MjcfOptions) -> dict[str, float]:
     }
 
 
-def batch_native(sc, options: MjcfOptions) -> float:
+def batch_native(sc, options: MjcfOptions, threads: int = THREADS) -> float:
     snake = SnakeModel.build(sc, options)
     m = snake.model
     dt = m.opt.timestep
@@ -88,7 +89,7 @@ def batch_native(sc, options: MjcfOptions) -> float:
     # with the native support's control-free actuators: softsnake_mj.model.controls).
     phases = np.linspace(0.0, 2.0, BATCH)
     controls = np.stack([full_controls(m, snake.controls(np.arange(n) * dt + ph)) for ph in phases])
-    datas = [mujoco.MjData(m) for _ in range(THREADS)]
+    datas = [mujoco.MjData(m) for _ in range(threads)]
     init = np.tile(state, (BATCH, 1))
     rollout.rollout(m, datas, init[:1], controls[:1, :10])  # warm up the pool
     start = time.perf_counter()
@@ -135,7 +136,7 @@ def main() -> None:
     print(f"gait 1, {SECONDS:g} s simulated; batch = {BATCH} rollouts on {THREADS} threads")
     header = (
         f"{'variant':15s} {'links':>5s} {'dt ms':>6s} {'simulate steps/s':>17s} {'RTF':>6s}"
-        f" {'loop steps/s':>13s} {'RTF':>6s} {'batch RTF':>10s}"
+        f" {'loop steps/s':>13s} {'RTF':>6s} {'1 thread':>9s} {'batch RTF':>10s}"
     )
     print(header)
     print("-" * len(header))
@@ -146,13 +147,21 @@ def main() -> None:
             snake = SnakeModel.build(sc, options)
             python_step = snake.water == "points" and not snake.in_plugin
             agg = batch_points(sc, options) if python_step else batch_native(sc, options)
+            one = (
+                "-"
+                if python_step
+                else f"{max(batch_native(sc, options, 1) for _ in range(REPEATS)):.1f}"
+            )
             print(
                 f"{name:15s} {links:5d} {r['dt_ms']:6.2f} {r['sim_steps_s']:17.0f} "
                 f"{r['sim_rtf']:6.1f} {r['loop_steps_s']:13.0f} {r['loop_rtf']:6.1f} "
-                f"{agg:10.1f}",
+                f"{one:>9s} {agg:10.1f}",
                 flush=True,
             )
-    print("targets on 2 cores: default >= 50x; native >= 100x single, >= 150x batched")
+    print(
+        "targets on 2 cores: default >= 50x; native >= 100x single (loop, 1 thread), "
+        ">= 150x batched"
+    )
     print("native-discrete = 5 links, integrator 'discrete' at 1/60 s (stable, inaccurate)")
 
 

@@ -27,14 +27,8 @@
       <site size="0.0015" rgba="0.9 0.9 0.9 1" group="2" />
     </default>
     <default class="actuator">
-      <tendon stiffness="1900" damping="0" springlength="0" width="0.002" />
+      <tendon stiffness="-20342.0442858" damping="0" springlength="0" width="0.002" />
       <general gainprm="41.1666666667" ctrlrange="0 3" />
-    </default>
-    <default class="even_slide">
-      <tendon stiffness="-44484.0885715" damping="0" springlength="0" />
-    </default>
-    <default class="even_hinge">
-      <tendon stiffness="-6.9506388393" damping="0" springlength="0" />
     </default>
   </default>
   <asset>
@@ -731,78 +725,6 @@
       <joint joint="hinge29" coef="-0.0125" />
       <joint joint="slide30" coef="1" />
       <joint joint="hinge30" coef="-0.0125" />
-    </fixed>
-    <fixed name="module1_slides" class="even_slide">
-      <joint joint="slide1" coef="1" />
-      <joint joint="slide2" coef="1" />
-      <joint joint="slide3" coef="1" />
-      <joint joint="slide4" coef="1" />
-      <joint joint="slide5" coef="1" />
-      <joint joint="slide6" coef="1" />
-      <joint joint="slide7" coef="1" />
-      <joint joint="slide8" coef="1" />
-      <joint joint="slide9" coef="1" />
-      <joint joint="slide10" coef="1" />
-    </fixed>
-    <fixed name="module1_hinges" class="even_hinge">
-      <joint joint="hinge1" coef="1" />
-      <joint joint="hinge2" coef="1" />
-      <joint joint="hinge3" coef="1" />
-      <joint joint="hinge4" coef="1" />
-      <joint joint="hinge5" coef="1" />
-      <joint joint="hinge6" coef="1" />
-      <joint joint="hinge7" coef="1" />
-      <joint joint="hinge8" coef="1" />
-      <joint joint="hinge9" coef="1" />
-      <joint joint="hinge10" coef="1" />
-    </fixed>
-    <fixed name="module2_slides" class="even_slide">
-      <joint joint="slide11" coef="1" />
-      <joint joint="slide12" coef="1" />
-      <joint joint="slide13" coef="1" />
-      <joint joint="slide14" coef="1" />
-      <joint joint="slide15" coef="1" />
-      <joint joint="slide16" coef="1" />
-      <joint joint="slide17" coef="1" />
-      <joint joint="slide18" coef="1" />
-      <joint joint="slide19" coef="1" />
-      <joint joint="slide20" coef="1" />
-    </fixed>
-    <fixed name="module2_hinges" class="even_hinge">
-      <joint joint="hinge11" coef="1" />
-      <joint joint="hinge12" coef="1" />
-      <joint joint="hinge13" coef="1" />
-      <joint joint="hinge14" coef="1" />
-      <joint joint="hinge15" coef="1" />
-      <joint joint="hinge16" coef="1" />
-      <joint joint="hinge17" coef="1" />
-      <joint joint="hinge18" coef="1" />
-      <joint joint="hinge19" coef="1" />
-      <joint joint="hinge20" coef="1" />
-    </fixed>
-    <fixed name="module3_slides" class="even_slide">
-      <joint joint="slide21" coef="1" />
-      <joint joint="slide22" coef="1" />
-      <joint joint="slide23" coef="1" />
-      <joint joint="slide24" coef="1" />
-      <joint joint="slide25" coef="1" />
-      <joint joint="slide26" coef="1" />
-      <joint joint="slide27" coef="1" />
-      <joint joint="slide28" coef="1" />
-      <joint joint="slide29" coef="1" />
-      <joint joint="slide30" coef="1" />
-    </fixed>
-    <fixed name="module3_hinges" class="even_hinge">
-      <joint joint="hinge21" coef="1" />
-      <joint joint="hinge22" coef="1" />
-      <joint joint="hinge23" coef="1" />
-      <joint joint="hinge24" coef="1" />
-      <joint joint="hinge25" coef="1" />
-      <joint joint="hinge26" coef="1" />
-      <joint joint="hinge27" coef="1" />
-      <joint joint="hinge28" coef="1" />
-      <joint joint="hinge29" coef="1" />
-      <joint joint="hinge30" coef="1" />
     </fixed>
   </tendon>
   <actuator>

@@ -83,23 +83,31 @@ def coupling_defaults(
     marker_group: int | None = None,
     modal_n: int | None = None,
 ) -> None:
-    """Classes ``even_slide`` and ``even_hinge`` of the equal-joint coupling tendons
-    (``gains``: kind -> (stiffness, damping), :func:`softsnake_mj.model.robot.coupling_gains`).
+    """The equal-joint coupling's classes (``gains``: kind -> (stiffness, damping),
+    :func:`softsnake_mj.model.robot.coupling_gains`).
 
-    ``modal_n`` = N (the "fixed" actuation's modal coupling): the joint classes of that kind
-    get the stiffness k_c and the tendons, on the sum of a module's N joints, -k_c / N
-    (:func:`softsnake_mj.model.robot.coupling_tendons`); None: the neighbour tendons carry
-    the gains themselves."""
+    ``modal_n`` = N (the "fixed" actuation's modal coupling): the joint classes of each kind
+    get the stiffness k_c, and the energy -k_c / (2 N) (sum q)^2 of a module's N joints of a
+    kind sits on its two actuator tendons: with k_c(hinge) = r^2 k_c(slide), l_a = S +- r H
+    (S, H the sums of the slides and hinges) gives (S^2 + r^2 H^2) = (l_1^2 + l_2^2) / 2, so
+    each actuator tendon's stiffness K gains -k_c(slide) / (2 N), exactly (no tendon of its
+    own: one fewer tendon per module and kind, ``docs/mujoco.md``, "Coupling"). None: the
+    classes ``even_slide`` and ``even_hinge`` of the neighbour tendons, which carry the gains
+    themselves."""
     marker = {} if marker_group is None else {"group": str(marker_group)}
-    for kind, (stiff, damp) in gains.items():
-        tendon_k = stiff if modal_n is None else -stiff / modal_n
-        attrs = dict(stiffness=num(tendon_k), damping=num(damp), springlength="0")
-        _cls(top, f"even_{kind}", "tendon", **attrs, **marker)
-        if modal_n is None:
-            continue
+    if modal_n is not None:
+        k_slide, k_hinge = gains["slide"][0], gains["hinge"][0]
+        actuator = next(c for c in top.findall("default") if c.get("class") == "actuator")
+        tendon = actuator.find("tendon")
+        tendon.set("stiffness", num(float(tendon.get("stiffness")) - k_slide / (2 * modal_n)))
         for cls in top.findall("default"):
-            if cls.get("class") in (kind, f"{kind}_rev"):
-                cls.find("joint").set("stiffness", num(stiff))
+            kind = cls.get("class", "").removesuffix("_rev")
+            if kind in ("slide", "hinge"):
+                cls.find("joint").set("stiffness", num(k_slide if kind == "slide" else k_hinge))
+        return
+    for kind, (stiff, damp) in gains.items():
+        attrs = dict(stiffness=num(stiff), damping=num(damp), springlength="0")
+        _cls(top, f"even_{kind}", "tendon", **attrs, **marker)
 
 
 def native_defaults(top: ET.Element, coef: NativeCoefficients) -> None:

@@ -212,22 +212,16 @@ def actuators(
 def coupling_tendons(
     tendons: ET.Element, params: SnakeParams, N: int, actuation: str = "spatial"
 ) -> None:
-    """The equal-joint coupling (coupling "equality"; classes ``even_slide``, ``even_hinge``,
-    :func:`coupling_gains`). "spatial": fixed tendons q_k - q_(k-1) (springlength 0) between
-    consecutive joints of each module. "fixed": one tendon per module and joint kind on the
-    sum of its joints, ``module{j}_slides`` and ``module{j}_hinges``, of stiffness -k_c / N,
-    with k_c on every joint (their classes, :func:`softsnake_mj.model.defaults.coupling_defaults`):
-    k_c / 2 sum q_k^2 - k_c / (2 N) (sum q_k)^2 = k_c / 2 sum (q_k - mean q)^2, the modal
-    coupling in 2 tendons a module instead of N (N - 1)."""
+    """The equal-joint coupling's tendons (coupling "equality"; classes ``even_slide``,
+    ``even_hinge``, :func:`coupling_gains`). "spatial": fixed tendons q_k - q_(k-1)
+    (springlength 0) between consecutive joints of each module. "fixed": none: the modal
+    coupling k_c / 2 sum (q_k - mean q)^2 is k_c on every joint (their classes) and
+    -k_c / (2 N) on each actuator tendon
+    (:func:`softsnake_mj.model.defaults.coupling_defaults`)."""
+    if actuation == "fixed":
+        return
     for j in range(params.n_modules):
         joints = range(j * N + 1, (j + 1) * N + 1)
-        if actuation == "fixed":
-            for kind in ("slide", "hinge"):
-                attrs = {"name": f"module{j + 1}_{kind}s", "class": f"even_{kind}"}
-                ten = ET.SubElement(tendons, "fixed", attrs)
-                for k in joints:
-                    ET.SubElement(ten, "joint", joint=f"{kind}{k}", coef="1")
-            continue
         for k in joints[1:]:
             for kind in ("slide", "hinge"):
                 attrs = {"name": f"even_{kind}{k}", "class": f"even_{kind}"}

@@ -49,12 +49,16 @@ def test_fixed_tendon_lengths_are_the_reference_extensions() -> None:
 
 @pytest.mark.parametrize("links", [5, 10, 20])
 def test_modal_coupling_makes_every_uneven_mode_equally_stiff(links: int) -> None:
-    """The coupling's stiffness on one module's joints of a kind (the joint springs plus the
-    sum tendon's -k_c / N J^T J, read from the compiled model) is k_c (I - 1 1^T / N): the
-    uniform mode (the module's own bend or extension, the actuators' business) has none and
-    every uneven mode has k_c (``coupling_gains``), the neighbour springs' stiffest mode.
-    Tolerance: the MJCF writes k_c and -k_c / N with 12 significant digits (``xmlfmt.num``), so
-    the uniform mode keeps up to N x 5e-13 k_c; the uneven modes are k_c to the same digits."""
+    """The coupling's stiffness on one module's joints (the joint springs plus what each
+    actuator tendon carries beyond the McKibben K, (k_t - K) J^T J, read from the compiled
+    model) is k_c (I - 1 1^T / N) on its slides and on its hinges, with no slide-hinge
+    coupling: the uniform mode (the module's own bend or extension, the actuators' business)
+    has none and every uneven mode has k_c (``coupling_gains``), the neighbour springs'
+    stiffest mode. Tolerance: the MJCF writes k_c and K - k_c / (2 N) with 12 significant
+    digits (``xmlfmt.num``, at most 5e-12 relative each), and the uniform mode is the
+    difference k_c - 2 N (K - k_t) of two terms of size k_c: it keeps up to 2 k_c x 5e-12;
+    the uneven modes (k_c alone) and the slide-hinge block (the two tendons' cancelling
+    +-r terms) are k_c and 0 to the same digits."""
     from softsnake_mj.model import coupling_gains
     from softsnake_mj.model.root import joint_addresses
 
@@ -65,19 +69,24 @@ def test_modal_coupling_makes_every_uneven_mode_equally_stiff(links: int) -> Non
     gains = coupling_gains(p, links, "fixed")
     slide_adr, hinge_adr = joint_addresses(p.n_modules * links, "middle")
     qpos_to_dof = {int(model.jnt_qposadr[j]): int(model.jnt_dofadr[j]) for j in range(model.njnt)}
-    for kind, adr in (("slide", slide_adr), ("hinge", hinge_adr)):
-        k_c = gains[kind][0]
-        for j in range(p.n_modules):
-            dofs = [qpos_to_dof[int(a)] for a in adr[j * links : (j + 1) * links]]
-            tid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, f"module{j + 1}_{kind}s")
+    assert model.ntendon == 2 * p.n_modules  # the actuator tendons alone
+    for j in range(p.n_modules):
+        module = slice(j * links, (j + 1) * links)
+        dofs = [qpos_to_dof[int(a)] for a in (*slide_adr[module], *hinge_adr[module])]
+        joints = [int(np.flatnonzero(model.jnt_dofadr == d)[0]) for d in dofs]
+        stiff = np.diag(model.jnt_stiffness[joints])
+        for a in (1, 2):
+            tid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, f"actuator{j + 1}{a}")
             jac = _dense_tendon_row(model, data, tid)[dofs]
-            joints = [int(np.flatnonzero(model.jnt_dofadr == d)[0]) for d in dofs]
-            stiff = np.diag(model.jnt_stiffness[joints]) + model.tendon_stiffness[tid] * np.outer(
-                jac, jac
-            )
-            eig = np.linalg.eigvalsh(stiff)
-            np.testing.assert_allclose(eig[0], 0.0, atol=links * 5e-13 * k_c)
-            np.testing.assert_allclose(eig[1:], k_c, rtol=links * 5e-13)
+            stiff += (model.tendon_stiffness[tid] - p.stiffness) * np.outer(jac, jac)
+        digits = 5e-12  # 12 significant digits
+        cross = digits * gains["slide"][0] * p.radius
+        np.testing.assert_allclose(stiff[:links, links:], 0.0, atol=cross)
+        for kind, block in (("slide", stiff[:links, :links]), ("hinge", stiff[links:, links:])):
+            k_c = gains[kind][0]
+            eig = np.linalg.eigvalsh(block)
+            np.testing.assert_allclose(eig[0], 0.0, atol=2 * k_c * digits)
+            np.testing.assert_allclose(eig[1:], k_c, rtol=2 * digits)
 
 
 def _dense_tendon_row(model: mujoco.MjModel, data: mujoco.MjData, tid: int) -> np.ndarray:
