@@ -221,10 +221,10 @@ def water_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[M
 
 # Why a metric is left out (``skipped_metrics``): the volume law has no skin point forces, so
 # the submerged point count of the points law is replaced by the displaced hull volume, which the
-# native variant cannot give (MuJoCo's contacts and fluid boxes have no slices).
+# native variant cannot give (MuJoCo's support actuators and fluid boxes have no slices).
 NO_SLICES = (
     "displaced_volume_rms: skipped, the MuJoCo trajectory has no hull slices (the native "
-    "variant of the volume law: contacts and fluid boxes, no slice areas)"
+    "variant of the volume law: support actuators and fluid boxes, no slice areas)"
 )
 
 

@@ -191,8 +191,8 @@ ENVELOPE_TARGETS: dict[str, dict[str, Tolerance]] = {
         "speed_error": Tolerance(
             0.0,
             0.10,
-            "Speed error as for the points path, 10 %: native lumps the law per link (one drag "
-            "sphere, two support contacts) and has no free surface (issue 12).",
+            "Speed error as for the points path, 10 %: native lumps the law (one drag sphere "
+            "per link, two support actuators per two links) and has no free surface (issue 12).",
         ),
         "head_rms": Tolerance(
             0.0, 0.05, "RMS head distance / L: 0.05 L, the paper job's head_rms (issue 12)."

@@ -46,7 +46,7 @@ class MjcfOptions:
             equality constraints) or "free" (the actuator tendons only).
         water: how MuJoCo runs ``WaterParams.model``'s law: "points" (the name is kept: the
             law itself at every physics step, on the skin points for "points", on the hull
-            slices for "volume"; compiled per ``law_path``), "native" (MuJoCo's own contacts
+            slices for "volume"; compiled per ``law_path``), "native" (MuJoCo's own actuators
             and fluid model approximating the law, see ``docs/mujoco.md``) or "none" (no
             water, whatever ``WaterParams.model`` says).
         timestep: physics step [s]; None derives it from the stiffest mode and, for the

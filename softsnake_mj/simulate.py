@@ -112,7 +112,7 @@ class SnakeModel:
         slice outputs need only the link poses, the subtree centre of mass and the links'
         velocities, so the points and volume laws recompute just those (mj_kinematics,
         mj_comPos, mj_comVel, not all of ``mj_fwdPosition`` + ``mj_fwdVelocity``); the native
-        readout reads contact forces and needs the whole ``mj_forward``.
+        readout reads the support actuators' forces and needs the whole ``mj_forward``.
         """
         m, d, s = self.model, self.data, self.scenario
         if self.water == "native":

@@ -33,7 +33,8 @@ HOST_ONLY_FLAGS = mujoco.mjtDisableBit.mjDSBL_AUTORESET | mujoco.mjtDisableBit.m
 def contact_capacity(model: mujoco.MjModel) -> int:
     """Upper bound on the contacts of one world: geom pairs of different bodies whose
     contype/conaffinity bits allow a contact (every pair here is sphere-plane or sphere-sphere,
-    one contact each). For the native snake: its 160 support spheres against the water plane."""
+    one contact each). The snake's models have none (the native support is actuators): 0,
+    and the device gets the minimum of one."""
     ct = model.geom_contype.astype(np.int64)
     ca = model.geom_conaffinity.astype(np.int64)
     ok = ((ct[:, None] & ca[None, :]) | (ca[:, None] & ct[None, :])) != 0

@@ -12,7 +12,7 @@ the host sampling and returns :class:`WarpRun` objects (the shape of ``softsnake
 Scenarios with equal ``SnakeParams`` and ``WaterParams`` (hence one MJCF) share one device
 model, one world each; other parameters run as separate batches one after the other (MuJoCo
 Warp can vary some model arrays per world, but a parameter change moves geometry, masses,
-tendons and contact gains together, so a batch is one compiled model).
+tendons and support gains together, so a batch is one compiled model).
 """
 
 from __future__ import annotations
