@@ -47,6 +47,7 @@ from mujoco import rollout as mj_rollout  # noqa: E402
 
 import softsnake_mj  # noqa: E402
 from custom_model import scenarios  # noqa: E402
+from softsnake_mj.model.controls import full_controls  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 from softsnake_mj.warp import WarpBatch, default_device, gait_controls  # noqa: E402
 
@@ -84,7 +85,7 @@ def time_c(snake: SnakeModel, ctrl: np.ndarray, n: int, threads: int) -> float:
     for b in range(n):
         mujoco.mj_getState(m, d, init[b], spec)
     datas = [mujoco.MjData(m) for _ in range(max(1, min(threads, n)))]
-    controls = np.repeat(ctrl[None], n, axis=0)
+    controls = np.repeat(full_controls(m, ctrl)[None], n, axis=0)  # pressures + the support's
     start = time.perf_counter()
     with mj_rollout.Rollout(nthread=len(datas)) as r:
         r.rollout([m] * n, datas, init, controls)
@@ -117,7 +118,9 @@ def env_steps_per_s(n: int | None, device: str, steps: int) -> float:
 
 
 def sample_cost(snake: SnakeModel, repeats: int = 50) -> float:
-    """Host seconds per Trajectory sample (mj_forward + skin, as evaluate_batch samples)."""
+    """Host seconds per Trajectory sample (mj_forward + skin, as evaluate_batch samples),
+    after one untimed sample (the first compiles the skin kernel)."""
+    snake.sample()
     start = time.perf_counter()
     for _ in range(repeats):
         snake.sample()
