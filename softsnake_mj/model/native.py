@@ -5,7 +5,8 @@ site at their straight-pose centroid, carried by the first of those bodies that 
 points, and a ``general`` actuator with a site transmission measured from the world's
 ``surface`` site, whose affine bias -n k_w (z - z_s) - n c_w dz/dt is clamped to [0, limit]
 (the points law's spring-damper that never pulls; the law is linear, so while its points are
-wet it gives their exact resultant force and moment). One drag sphere stands for each body's
+wet it gives their exact resultant force, less their spread's pitch moment: SUPPORT_LINKS
+below). One drag sphere stands for each body's
 keel points. Only the keel rows carry a support: no other row ever wets in the validation
 envelope, and an actuator costs per step whether it pushes or not (``docs/mujoco.md``,
 "Water models").
@@ -23,10 +24,12 @@ from .geometry import ChainGeometry
 from .xmlfmt import vec
 
 # Bodies per support site. The chain is rigid out of its plane (its joints bend and stretch it
-# in the plane only), so lumping neighbours moves no support force vertically; a bend theta
-# between them moves the pair's centroid ~ h theta / 2 sideways (1 mm at the gaits' largest
-# link angle, 0.2 rad). Measured: the envelope's errors unchanged to 3 digits, 20 % less per
-# step than one support per body ("Water models").
+# in the plane only), so the pair's points rise and sink together: while wet, their site gives
+# their exact force and roll moment; what it drops is the pair's own pitch stiffness about its
+# centroid (n k_w h^2: the float's pitch stiffness 0.30 % low), and a bend theta between them
+# moves their centroid ~ h theta / 2 sideways (1 mm at the gaits' largest link angle, 0.2
+# rad). Measured: the envelope's errors unchanged to 3 digits, 20 % less per step than one
+# support per body (docs/mujoco.md, "Water models").
 SUPPORT_LINKS = 2
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -131,3 +132,49 @@ def test_default_step_converges_on_gait1() -> None:
         ratio = np.abs(x - x2).max() / np.abs(x2 - x4).max()
         assert 1.6 < ratio < 2.5, (field, ratio)
         assert 4 / 3 * np.abs(x - x4).max() < bound, field
+
+
+def test_support_gives_the_laws_resultant_on_a_tilted_float() -> None:
+    """A straight, unactuated chain 1 mm below its float, pitched and rolled (0.003, 0.01
+    rad), at rest: every keel point is wet and no other. A support stands for the n keel
+    points of one row on two links, at their centroid with n k_w: while they are all wet its
+    force is exactly the sum of theirs (the law is linear), so the resultant force and the roll
+    moment equal the points law's (k_w times each depth, at the kernel's skin points) to
+    round-off; the pitch moment misses what each pair's own spread along the body carries,
+    sum_i (p_i - centroid) x F_i (the pair's pitch stiffness about its centroid, k_w n h^2:
+    the pitch stiffness of the whole float 0.3 % low; docs/mujoco.md "Water models")."""
+    from custom_model.water import PointsLaw
+    from softsnake_mj.model import chain_geometry, pressure_count
+    from softsnake_mj.model.native import NativeLayout
+    from softsnake_mj.simulate import SnakeModel
+
+    sc = scenarios.drop()
+    p, w = sc.params, sc.water
+    depth = p.weight / (62 * w.support_stiffness)  # the float's keel depth
+    q0 = np.zeros(p.n_dof)
+    q0[2] = p.radius * abs(math.sin(math.radians(252))) - depth - 1e-3
+    q0[4], q0[5] = 0.003, 0.01
+    scenario = dataclasses.replace(sc, q0=tuple(q0))
+    native = SnakeModel.build(scenario, MjcfOptions(water="native"))
+    points = SnakeModel.build(scenario, MjcfOptions(water="points", law_path="numpy"))
+    m, d = native.model, native.data
+    mujoco.mj_forward(m, d)
+    force, moment = np.zeros(3), np.zeros(3)
+    for i in range(pressure_count(m), m.nu):
+        lift = np.array([0.0, 0.0, d.actuator_force[i]])
+        force += lift
+        moment += np.cross(d.site_xpos[m.actuator(i).trnid[0]], lift)
+    x = points.kernel.points(points.data)[0].reshape(-1, 3)
+    assert (x[:, 2] < w.surface_z).sum() == 62  # the keel rows, and only they
+    law = PointsLaw(w).forces(x, np.zeros_like(x)).force
+    assert force[2] > 1.5 * p.weight  # sunk 1 mm (float: 0.47 mm): the support pushes back
+    np.testing.assert_allclose(force, law.sum(axis=0), rtol=1e-10, atol=1e-12)
+    spread = np.zeros(3)  # what the lumping leaves out: each group's own moment
+    layout = NativeLayout.of(chain_geometry(p, w, MjcfOptions().links_per_module))
+    for groups in layout.support.values():
+        for _, pts in groups:
+            spread += np.cross(x[pts] - x[pts].mean(axis=0), law[pts]).sum(axis=0)
+    ref = np.cross(x, law).sum(axis=0)
+    np.testing.assert_allclose(moment, ref - spread, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+    assert abs(moment[0] - ref[0]) < 1e-9 * abs(ref[0])  # roll: exact (rows keep their side)
+    assert 0 < np.abs(spread).max() < 1e-3 * np.abs(ref).max()  # pitch: measured 3e-4
