@@ -1,0 +1,56 @@
+"""The benchmarks' MuJoCo measuring functions still run on today's models (no timing asserted:
+speed is measured by the benchmarks themselves, never in tests).
+
+Two of them broke silently when the native models' control vector grew (the support
+actuators after the pressures): each is run here on a short scenario, checking only that it
+returns a positive, finite rate and that the rollouts it times stay finite.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from custom_model import scenarios
+from softsnake_mj import MjcfOptions
+from softsnake_mj.simulate import SnakeModel
+
+BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
+
+
+def _load(name: str):
+    """benchmarks/NAME.py as a module (the folder is not a package; mujoco.py would shadow
+    the mujoco package as a plain import)."""
+    path = BENCHMARKS / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"bench_{name}", path)
+    module = importlib.util.module_from_spec(spec)
+    saved = list(sys.path)
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.path[:] = saved  # the scripts edit the import path for their own runs
+    return module
+
+
+@pytest.mark.parametrize("water", ["native", "points"])
+def test_mujoco_benchmark_batches_run(water: str) -> None:
+    bench = _load("mujoco")
+    sc = scenarios.gait1(duration=bench.SECONDS)
+    options = MjcfOptions(water=water)
+    rate = bench.batch_native(sc, options, 1)  # native, and the plugin's Python-free path
+    assert math.isfinite(rate) and rate > 0.0
+
+
+def test_warp_benchmark_c_rollout_runs() -> None:
+    bench = _load("warp")
+    snake = SnakeModel.build(scenarios.gait1(duration=0.5), MjcfOptions(water="native"))
+    dt = snake.model.opt.timestep
+    ctrl = bench.gait_controls(snake.scenario, np.arange(int(round(0.5 / dt))) * dt)
+    wall = bench.time_c(snake, ctrl, 2, 1)
+    assert math.isfinite(wall) and wall > 0.0
+    assert bench.sample_cost(snake, repeats=2) > 0.0
