@@ -41,8 +41,6 @@ def model_tree(
     """Robot and scene as one tree at ``timestep`` [s]."""
     native = native_water(params, water, options)
     robot = robot_tree(params, water, options, timestep, native, marker_group=marker_group)
-    if isinstance(native, HullNative):  # the volume's drag boxes
-        native.fluid_bodies(robot)
     return scene_tree(robot, water, acting_water(water, options), style)
 
 

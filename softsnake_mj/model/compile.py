@@ -18,7 +18,6 @@ from custom_model.params import SnakeParams, WaterParams
 from ..options import MjcfOptions
 from .assemble import model_tree, native_water
 from .controls import pressure_count
-from .hull_native import HullNative
 from .robot import robot_tree
 from .scene import SceneStyle, scene_tree
 from .timestep import derive_timestep
@@ -58,10 +57,7 @@ def robot_mjcf(
     options = options or MjcfOptions()
     dt = resolve(params, water, options)
     native = native_water(params, water, options)
-    robot = robot_tree(params, water, options, dt, native, marker_group=marker_group)
-    if isinstance(native, HullNative):  # the volume's drag boxes
-        native.fluid_bodies(robot)
-    return to_text(robot)
+    return to_text(robot_tree(params, water, options, dt, native, marker_group=marker_group))
 
 
 def scene_mjcf(

@@ -22,7 +22,7 @@ from custom_model.params import SnakeParams, WaterParams
 from ..options import MjcfOptions
 from ..water.volume_native import FLUID_BODY_MASS, VolumeNativeCoefficients
 from .geometry import ChainGeometry
-from .native import SUPPORT_LINKS
+from .native import support_groups
 from .xmlfmt import num, vec
 
 
@@ -49,14 +49,13 @@ class HullNative:
 
     def support_groups(self) -> list[tuple[int, float, float]]:
         """(carrier body, segment length [m], segment centre in the carrier [m]) of each
-        support group: SUPPORT_LINKS consecutive bodies (``softsnake_mj.model.native``; the
-        chain is rigid out of its plane), carried by the first."""
+        support group (``softsnake_mj.model.native.support_groups``; the chain is rigid out
+        of its plane), carried by the first."""
         out = []
-        for first in range(0, self.lengths.size, SUPPORT_LINKS):
-            ks = np.arange(first, min(first + SUPPORT_LINKS, self.lengths.size))
+        for ks in support_groups(self.lengths.size):
             length = float(self.lengths[ks].sum())
-            centre = self.centres[ks] + (ks - first) * self.spacing
-            out.append((first, length, float(self.lengths[ks] @ centre / length)))
+            centre = self.centres[ks] + (ks - ks[0]) * self.spacing
+            out.append((int(ks[0]), length, float(self.lengths[ks] @ centre / length)))
         return out
 
     # what the shared native defaults read (softsnake_mj.model.defaults.native_defaults)

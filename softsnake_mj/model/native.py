@@ -33,21 +33,30 @@ from .xmlfmt import vec
 SUPPORT_LINKS = 2
 
 
+def support_groups(nb: int) -> list[np.ndarray]:
+    """The bodies (ascending) of each support group of a chain of ``nb`` bodies: SUPPORT_LINKS
+    consecutive bodies from the tail (the last group may be shorter). The one grouping rule of
+    the points' and the volume's native support and of their readouts."""
+    return [np.arange(k, min(k + SUPPORT_LINKS, nb)) for k in range(0, nb, SUPPORT_LINKS)]
+
+
 def native_groups(
-    skin_body: np.ndarray, n_sigma: int, keel: np.ndarray, links: int = SUPPORT_LINKS
+    skin_body: np.ndarray, n_sigma: int, keel: np.ndarray, nb: int
 ) -> tuple[list[tuple[int, int, np.ndarray]], list[tuple[int, np.ndarray]]]:
-    """Lumping of the native water: (carrier body, row, points) per support (a keel row on
-    ``links`` consecutive bodies, carried by the first of them that carries points) and
-    (body, points) per drag sphere (the body's points on the keel rows)."""
+    """Lumping of the native water on a chain of ``nb`` bodies: (carrier body, row, points)
+    per support (a keel row on one of :func:`support_groups`, carried by the first of its
+    bodies that carries points) and (body, points) per drag sphere (the body's points on the
+    keel rows)."""
     idx = np.arange(skin_body.size)
     support, drag = [], []
-    bodies = np.unique(skin_body)
-    for k in bodies:
+    for k in np.unique(skin_body):
         keel_pts = idx[(skin_body == k) & np.isin(idx % n_sigma, keel)]
         if keel_pts.size:
             drag.append((int(k), keel_pts))
-    for group in np.unique(bodies // links):
-        on = idx[skin_body // links == group]
+    for members in support_groups(nb):
+        on = idx[np.isin(skin_body, members)]
+        if not on.size:  # with N > 10 some bodies carry no skin ring
+            continue
         carrier = int(skin_body[on].min())
         for row in keel:
             pts = on[on % n_sigma == row]
@@ -70,7 +79,7 @@ class NativeLayout:
     @classmethod
     def of(cls, geo: ChainGeometry) -> NativeLayout:
         skin_body, skin_local = geo.skin_layout()
-        support, drag = native_groups(skin_body, geo.sigma.size, geo.keel)
+        support, drag = native_groups(skin_body, geo.sigma.size, geo.keel, geo.nb)
         by_body: dict[int, list[tuple[int, np.ndarray]]] = {}
         pos = {}
         for k, row, pts in support:

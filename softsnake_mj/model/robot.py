@@ -20,6 +20,7 @@ from ..water.coefficients import NativeCoefficients
 from ..water.plugin import law_in_plugin
 from .defaults import chain_defaults, coupling_defaults, native_defaults
 from .geometry import ChainGeometry, chain_geometry
+from .hull_native import HullNative
 from .native import NativeLayout, native_geoms, support_actuators
 from .plugin import points_plugin
 from .root import root_node
@@ -146,7 +147,7 @@ def skin_sites(body: ET.Element, k: int, skin_body: np.ndarray, skin_local: np.n
 def chain(
     world: ET.Element,
     geo: ChainGeometry,
-    native: NativeCoefficients | None,
+    native: NativeCoefficients | HullNative | None,
     root_k: int = 0,
     layout: NativeLayout | None = None,
 ) -> ET.Element:
@@ -221,8 +222,7 @@ def coupling_tendons(
     if actuation == "fixed":
         return
     for j in range(params.n_modules):
-        joints = range(j * N + 1, (j + 1) * N + 1)
-        for k in joints[1:]:
+        for k in range(j * N + 2, (j + 1) * N + 1):
             for kind in ("slide", "hinge"):
                 attrs = {"name": f"even_{kind}{k}", "class": f"even_{kind}"}
                 ten = ET.SubElement(tendons, "fixed", attrs)
@@ -245,14 +245,15 @@ def robot_tree(
     water: WaterParams,
     options: MjcfOptions,
     timestep: float,
-    native: NativeCoefficients | None = None,
+    native: NativeCoefficients | HullNative | None = None,
     *,
     marker_group: int | None = None,
 ) -> ET.Element:
     """The robot's MJCF tree (no scene) at ``timestep`` [s].
 
     ``native`` (the coefficients, or a ``HullNative`` under the volume law) adds the native
-    water (its fluid density in ``option``, its drag geoms, support sites and actuators);
+    water (its fluid density in ``option``, its drag geoms or bodies, support sites and
+    actuators);
     ``marker_group`` moves sites and tendons to
     that visual group (:func:`softsnake_mj.model.defaults.chain_defaults`).
     """
@@ -279,5 +280,7 @@ def robot_tree(
         coupling_tendons(tendons, params, geo.N, options.actuation)
     if native is not None:
         support_actuators(root, layout, native, water.surface_z)
+    if isinstance(native, HullNative):  # the volume's drag boxes, welded to the links
+        native.fluid_bodies(root)
     sensors(root, geo.n)
     return root

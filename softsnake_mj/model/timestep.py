@@ -88,11 +88,11 @@ def _support(
     if mode == "native":
         coef = water_coefficients(water, options)
         k_w, c_w = coef.support_stiffness, coef.support_damping
-    stiff, damp = np.zeros((model.nv, model.nv)), np.zeros((model.nv, model.nv))
     if mode == "none":
-        return stiff, damp
+        return np.zeros((model.nv, model.nv)), np.zeros((model.nv, model.nv))
     jz = keel_jacobians(model, data, params, water, options.links_per_module)
-    return stiff + k_w * jz.T @ jz, damp + c_w * jz.T @ jz
+    jj = jz.T @ jz
+    return k_w * jj, c_w * jj
 
 
 def _dof_stiffness(model: mujoco.MjModel) -> np.ndarray:

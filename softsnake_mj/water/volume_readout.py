@@ -1,6 +1,6 @@
 """What the native volume water applied, as per-skin-point forces (the Trajectory's map).
 
-Each support group's actuator force (vertical; SUPPORT_LINKS bodies, ``model.native``) is
+Each support group's actuator force (vertical; ``model.native.support_groups``) is
 shared equally by the skin points its bodies carry (nearest node body,
 ``ChainGeometry.skin_layout``; a group that carries none, with more than 10 links per module,
 hands it to the nearest body that does). MuJoCo's fluid force has no per-body
@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from ..model.geometry import ChainGeometry
-from ..model.native import SUPPORT_LINKS
+from ..model.native import support_groups
 
 SITE_TAGS = ("c", "l", "r")  # the support sites of softsnake_mj.model.hull_native
 
@@ -34,10 +34,9 @@ class HullNativeReadout:
         act = mujoco.mjtObj.mjOBJ_ACTUATOR
         self.share = np.zeros((model.nu, n_pts))
         carriers = np.unique(skin_body)  # with N > 10 some bodies carry no skin point
-        group = np.arange(geometry.nb) // SUPPORT_LINKS  # the support groups (model.native)
-        for k in range(0, geometry.nb, SUPPORT_LINKS):
+        for members in support_groups(geometry.nb):  # carried by its first body
+            k = int(members[0])
             # the points of the group's bodies, or of the body nearest to it that has some
-            members = np.flatnonzero(group == group[k])
             pts = np.flatnonzero(np.isin(skin_body, members))
             if not pts.size:
                 nearest = carriers[np.argmin(np.abs(carriers - k))]
