@@ -61,6 +61,7 @@ class SnakePhysics(dm_mujoco.Physics):
     """
 
     _config: SnakeConfig | None = None
+    _n_pressures: int | None = None  # 2n, set by configure
     _kernel: SkinKernel | HullKernel | None = None
 
     @classmethod
@@ -88,6 +89,7 @@ class SnakePhysics(dm_mujoco.Physics):
         model = self.model.ptr
         # As compile_model: no added mass, and divergence raises (PhysicsError), not a reset.
         prepare(model)
+        self._n_pressures = pressure_count(model)  # ctrl[0 : 2n]; read at every control step
         geo = chain_geometry(config.params, config.water, config.options.links_per_module)
         if config.water.model == "volume":  # the slice law (softsnake_mj.water.volume)
             self._kernel = HullKernel(
@@ -164,16 +166,21 @@ class SnakePhysics(dm_mujoco.Physics):
 
     def pressures(self) -> np.ndarray:
         """The actuator pressures being applied (2n,) [bar]."""
-        return self.data.ctrl[: pressure_count(self.model.ptr)].copy()
+        return self.data.ctrl[: self._pressure_count()].copy()
 
     def set_control(self, control: np.ndarray) -> None:
         """Command the pressures (2n,) [bar]: the first controls (``model.controls``; the native
         support's actuators after them take none)."""
         control = np.asarray(control, float)
-        n = pressure_count(self.model.ptr)
+        n = self._pressure_count()
         if control.shape != (n,):
             raise ValueError(f"control must have shape ({n},) (the pressures), got {control.shape}")
         self.data.ctrl[:n] = control
+
+    def _pressure_count(self) -> int:
+        """2n, the pressure actuators (cached by :meth:`configure`, else counted)."""
+        n = self._n_pressures
+        return pressure_count(self.model.ptr) if n is None else n
 
     def skin(self) -> tuple[np.ndarray, np.ndarray]:
         """Skin points (P, 3) [m] and their submerged mask (P,) at the current state."""

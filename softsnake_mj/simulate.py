@@ -194,7 +194,7 @@ class SnakeModel:
     def advance(self, ctrl: np.ndarray, t0: float) -> None:
         """Take len(ctrl) physics steps from simulated time t0 [s] with the given pressures."""
         m, d, dt = self.model, self.data, self.model.opt.timestep
-        bad = mujoco.mjtWarning.mjWARN_BADQACC
+        warn = d.warning[mujoco.mjtWarning.mjWARN_BADQACC]  # a live view: read once a step
         kernel = self.kernel
         numpy_law = self.water == "points" and not self.in_plugin
         plugin_law = self.water == "points" and self.in_plugin
@@ -208,7 +208,7 @@ class SnakeModel:
                 plugin_points_step(m, d)
             else:
                 mujoco.mj_step(m, d)
-            if d.warning[bad].number:
+            if warn.number:
                 self.check(t0 + (i + 1) * dt)
         self.check(t0 + len(ctrl) * dt)
 
