@@ -8,17 +8,25 @@ On the paper's gait 1 from its floating start (the whole 37.7 s by default), rea
 - "mujoco-law": ``softsnake_mj.simulate`` with ``MjcfOptions()``, the law at every step (the
   points law compiled as a plugin; the volume law's hull kernel in numpy);
 - "mujoco-native": ``MjcfOptions(water="native")``, MuJoCo's built-ins approximating the law;
-- "native-batch": 8 native runs of 4 s in one ``softsnake_mj.rollout`` call on 2 threads
-  (aggregate: runs x simulated time / wall).
-Each row gives both laws and the ratio volume / points, measured side by side in this run.
+- "native-loop": the native model's bare step loop (``SnakeModel.advance``, Python per step,
+  no outputs) over 4 s;
+- "native-1-thread", "native-2-threads": 8 native rollouts of 4 s in one ``mujoco.rollout``
+  call (MuJoCo's step alone, no Python per step; ``benchmarks/mujoco.py``'s ``batch_native``)
+  on 1 and 2 threads (aggregate: runs x simulated time / wall);
+- "native-batch": the same 8 runs through ``softsnake_mj.rollout`` on 2 threads (model build
+  and state readback included: the API a sweep calls).
+Each row gives both laws (the best of REPEATS runs) and the ratio volume / points, measured
+side by side in this run.
 Targets (issue 13): reference >= 100x (compiled), MuJoCo with the law at every step >= 20x,
-the native variant >= 100x. The machine may be shared: numbers are wall-clock, noisy under
+the native variant >= 100x (shown on each of its rows: end to end, loop, 1 and 2 threads).
+The machine may be shared: numbers are wall-clock, noisy under
 other load (rerun on an idle machine before quoting them).
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import sys
 import time
@@ -29,6 +37,8 @@ _HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != _HERE]
 sys.path.insert(0, os.path.dirname(_HERE))
 
+import numpy as np  # noqa: E402
+
 from custom_model import scenarios  # noqa: E402
 from custom_model.params import WaterParams  # noqa: E402
 from custom_model.simulate import SolverOptions  # noqa: E402
@@ -36,11 +46,28 @@ from custom_model.simulate import simulate as simulate_reference  # noqa: E402
 from softsnake_mj import MjcfOptions  # noqa: E402
 from softsnake_mj import simulate as simulate_mujoco  # noqa: E402
 from softsnake_mj.rollout import rollout  # noqa: E402
+from softsnake_mj.simulate import SnakeModel  # noqa: E402
+
+
+def _sibling(name: str):
+    """benchmarks/NAME.py as a module (imported by path: mujoco.py would shadow mujoco)."""
+    path = os.path.join(_HERE, f"{name}.py")
+    spec = importlib.util.spec_from_file_location(f"bench_{name}", path)
+    module = importlib.util.module_from_spec(spec)
+    saved = list(sys.path)
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.path[:] = saved
+    return module
+
 
 LAWS = ("points", "volume")
 BATCH, THREADS, BATCH_SECONDS = 8, 2, 4.0
 WARM_UP = 0.2  # s simulated once per variant and law before timing it
-TARGETS = {"reference": 100.0, "mujoco-law": 20.0, "mujoco-native": 100.0}  # volume, issue 13
+REPEATS = 3  # timed runs per variant and law: the best is shown
+NATIVE_ROWS = ("mujoco-native", "native-loop", "native-1-thread", "native-2-threads")
+TARGETS = {"reference": 100.0, "mujoco-law": 20.0} | dict.fromkeys(NATIVE_ROWS, 100.0)  # issue 13
 
 
 def _timed(run) -> float:
@@ -63,15 +90,30 @@ def rtf(variant: str, law: str, duration: float | None) -> float | None:
         return sc.duration / _timed(lambda: simulate_mujoco(sc, MjcfOptions()))
     if variant == "mujoco-native":
         return sc.duration / _timed(lambda: simulate_mujoco(sc, MjcfOptions(water="native")))
+    native = MjcfOptions(water="native")
     short = scenarios.gait1(water=water, duration=BATCH_SECONDS)
+    if variant == "native-loop":
+        snake = SnakeModel.build(short, native)
+        dt = snake.model.opt.timestep
+        ctrl = snake.controls(np.arange(int(round(BATCH_SECONDS / dt))) * dt)
+        return BATCH_SECONDS / _timed(lambda: snake.advance(ctrl, 0.0))
+    if variant in ("native-1-thread", "native-2-threads"):
+        bench = _sibling("mujoco")
+        bench.BATCH, bench.SECONDS = BATCH, BATCH_SECONDS
+        return bench.batch_native(short, native, threads=1 if "1" in variant else THREADS)
     batch = [short] * BATCH
-    options = MjcfOptions(water="native")
-    rollout(batch[:1], options, threads=1)  # warm up (model compilation, thread pool)
-    wall = _timed(lambda: rollout(batch, options, threads=THREADS))
+    rollout(batch[:1], native, threads=1)  # warm up (model compilation, thread pool)
+    wall = _timed(lambda: rollout(batch, native, threads=THREADS))
     return BATCH * BATCH_SECONDS / wall
 
 
-VARIANTS = ("reference", "reference-numpy", "mujoco-law", "mujoco-native", "native-batch")
+VARIANTS = ("reference", "reference-numpy", "mujoco-law", *NATIVE_ROWS, "native-batch")
+
+
+def _best(variant: str, law: str, duration: float | None) -> float | None:
+    """The best of REPEATS runs (the least disturbed by other loads, as ``timeit`` reports)."""
+    runs = [rtf(variant, law, duration) for _ in range(REPEATS)]
+    return None if None in runs else max(runs)
 
 
 def _cell(v: float | None) -> str:
@@ -96,7 +138,7 @@ def main() -> None:
     for name in args.variants:
         for law in LAWS:  # warm up: numba's compilation, MuJoCo's first model, thread pools
             rtf(name, law, WARM_UP)
-        r = {law: rtf(name, law, args.duration) for law in LAWS}
+        r = {law: _best(name, law, args.duration) for law in LAWS}
         ratio = r["volume"] / r["points"] if None not in r.values() else None
         target = TARGETS.get(name)
         flag = (

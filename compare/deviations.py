@@ -38,12 +38,13 @@ DEVIATIONS: tuple[Deviation, ...] = (
     Deviation(
         "volume/native",
         "drop",
-        ("head_rms", "head_max", "tail_rms", "tail_max", "com_rms", "com_max", "water_fz_rms"),
-        "MuJoCo's fluid model has no free surface: the volume law's inertia-box drag acts in "
-        "the air too and holds the fall near its ~0.3 m/s terminal speed, so the snake lands at "
-        "~0.6 s instead of 0.27 s; the float afterwards agrees (depth to 1 um). The boxes' "
-        "drag is larger than the points' drag spheres, so the late landing also moves the RMS "
-        "of the paths over the 5 s.",
+        ("water_fz_rms",),
+        "MuJoCo's fluid model has no free surface, so the native variant keeps only a few per "
+        "cent of the law's quadratic heave drag (a drag box's third area; the law's heave area "
+        "would act in the air too and hold the fall near 0.3 m/s): the snake falls and lands "
+        "as the reference does (paths within tolerance), but after the splash it sinks deeper "
+        "and bounces once before it floats at the reference's depth (to 1e-11 m), and the "
+        "little drag it has acts in the air: the water force differs over the first second.",
         "docs/volume.md, 'The native approximation'",
     ),
 )

@@ -6,7 +6,8 @@ step count), but all of them in one call of MuJoCo's multi-threaded ``rollout``,
 in the step loop. Each result keeps the full physics state after every step; its
 :meth:`RolloutRun.samples` re-derives ``simulate``'s per-sample outputs (centre of mass, skin
 points, water forces, ...) from the stored states at the output times, so the numbers are those
-of ``simulate`` bit for bit.
+of ``simulate`` bit for bit. Scenarios with equal params and water share one compiled model
+(``SnakeModel.sibling``): a batch of gaits or starts compiles once.
 
 Only the water modes that run inside MuJoCo's own step can be batched: "native" (MuJoCo's
 built-ins), "none", and "points" with ``MjcfOptions(law_path="plugin")`` (the law compiled as a
@@ -103,6 +104,23 @@ def _check(scenarios: Sequence[Scenario], options: MjcfOptions, threads: int) ->
         raise ValueError("rollout: scenarios must share one duration; group them first")
 
 
+def _build(scenarios: Sequence[Scenario], options: MjcfOptions) -> list[SnakeModel]:
+    """One snake per scenario; scenarios with equal params and water share one compiled model
+    (``SnakeModel.sibling``): the batch's runs only read it."""
+    compiled: list[SnakeModel] = []
+    out = []
+    for sc in scenarios:
+        key = (sc.params, sc.water)
+        like = next((s for s in compiled if (s.scenario.params, s.scenario.water) == key), None)
+        if like is None:
+            like = SnakeModel.build(sc, options)
+            compiled.append(like)
+            out.append(like)
+        else:
+            out.append(like.sibling(sc))
+    return out
+
+
 def _divergence(states: np.ndarray, model: mujoco.MjModel) -> SimulationError | None:
     """The first step whose state is non-finite or moves faster than MAX_SPEED, as an error."""
     qvel0 = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_TIME) + mujoco.mj_stateSize(
@@ -173,7 +191,7 @@ def rollout(
     if not scenarios:
         return []
     _check(scenarios, options, threads)
-    snakes = [SnakeModel.build(s, options) for s in scenarios]
+    snakes = _build(scenarios, options)
     if any(s.water == "points" and not s.in_plugin for s in snakes):
         raise ValueError(
             "rollout: the points-water plugin is unavailable here (see the warning); run "

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mujoco
 import numpy as np
@@ -70,6 +70,21 @@ class SnakeModel:
         self = cls(scenario, options, model, data, kernel, water, readout)
         self.reset()
         return self
+
+    def sibling(self, scenario: Scenario) -> SnakeModel:
+        """A snake for ``scenario`` that shares this one's compiled model, kernel and readout
+        (with its own mjData at the scenario's q0): for batches of scenarios that differ only
+        in their start and gait. Compiling costs about as much as a few seconds of stepping.
+
+        Raises:
+            ValueError: the scenario's params or water differ (they define the model).
+        """
+        s = self.scenario
+        if scenario.params != s.params or scenario.water != s.water:
+            raise ValueError("sibling: the scenario's params and water must be this snake's")
+        other = replace(self, scenario=scenario, data=mujoco.MjData(self.model))
+        other.reset()
+        return other
 
     def reset(self) -> None:
         """Back to the scenario's q0, q0' (positions and velocities mapped to the chain) and,

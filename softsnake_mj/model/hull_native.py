@@ -1,4 +1,4 @@
-"""The native volume water on each link: three support sites (actuators) and two drag boxes.
+"""The native volume water on each link: three support sites (actuators) and a drag box.
 
 The coefficients are :func:`softsnake_mj.water.volume_native.volume_native_coefficients`'s;
 this module places them on the chain: each body stands for its segment of the rest backbone
@@ -6,8 +6,8 @@ this module places them on the chain: each body stands for its segment of the re
 at the segment's centre, the three support sites (class ``support``, each with its clamped
 spring-damper actuator, as the points' native support), an inert
 ellipsoid-model geom (class ``drag``, zero coefficients: no inertia-box drag of its own) and
-two welded child bodies whose inertia boxes are the drag (at the hull centre, e above the
-neutral axis). ``docs/volume.md``, "MuJoCo".
+a welded child body whose inertia box is the drag (at the hull centre, e above the neutral
+axis; its mass is taken from the link). ``docs/volume.md``, "MuJoCo".
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import numpy as np
 from custom_model.params import SnakeParams, WaterParams
 
 from ..options import MjcfOptions
-from ..water.volume_native import FLUID_BODY_MASS, VolumeNativeCoefficients
+from ..water.volume_native import FLUID_MASS_FRACTION, VolumeNativeCoefficients
 from .geometry import ChainGeometry
 from .native import support_groups
 from .xmlfmt import num, vec
@@ -29,14 +29,17 @@ from .xmlfmt import num, vec
 @dataclass(frozen=True)
 class HullNative:
     """The native volume water of one chain: coefficients, hull offset e [m], each body's
-    segment centre [m] (along its z) and length [m], and the node spacing 2 h [m] (the
-    straight chain's bodies sit that far apart along z)."""
+    segment centre [m] (along its z; its centre of mass too) and length [m], the node
+    spacing 2 h [m] (the straight chain's bodies sit that far apart along z), and each
+    body's mass [kg] and diagonal inertia [kg m^2] (``ChainGeometry``'s)."""
 
     coef: VolumeNativeCoefficients
     hull_offset: float
     centres: np.ndarray
     lengths: np.ndarray
     spacing: float
+    masses: np.ndarray
+    inertias: np.ndarray
 
     @classmethod
     def of(
@@ -45,7 +48,10 @@ class HullNative:
         z0 = np.full(geo.nb, -geo.h)
         z1 = np.full(geo.nb, geo.h)
         z0[0], z1[-1] = 0.0, 0.0
-        return cls(coef, hull_offset, 0.5 * (z0 + z1), z1 - z0, 2 * geo.h)
+        centres = 0.5 * (z0 + z1)
+        if not np.allclose(centres, geo.com, rtol=0.0, atol=1e-12 * geo.h):
+            raise ValueError("hull_native: the links' centres of mass left their segments")
+        return cls(coef, hull_offset, centres, z1 - z0, 2 * geo.h, geo.mass, geo.inertia)
 
     def support_groups(self) -> list[tuple[int, float, float]]:
         """(carrier body, segment length [m], segment centre in the carrier [m]) of each
@@ -93,23 +99,34 @@ class HullNative:
         return out
 
     def fluid_bodies(self, root: ET.Element) -> None:
-        """Each link's two drag boxes as welded child bodies ``hullbox{k}_a``, ``_b`` at its
-        segment's hull centre, appended after the link's child link (the kernels and the
-        readout find links and geoms by name, whatever the root)."""
+        """Each link's drag box as a welded child body ``hullbox{k}`` at its segment's hull
+        centre, appended after the link's child link (the kernels and the readout find links
+        and geoms by name, whatever the root). The box's mass comes from the link: the link's
+        inertial becomes the rest, so that the two together have the link's mass, centre of
+        mass and inertia (parallel axes along the hull offset e)."""
         links = {b.get("name"): b for b in root.iter("body")}
-        m = FLUID_BODY_MASS
+        e = self.hull_offset
         for k, (zc, length) in enumerate(zip(self.centres, self.lengths, strict=True)):
-            for tag, box in zip("ab", self.coef.drag_boxes(float(length)), strict=True):
-                bx, by, bz = box
-                inertia = (
-                    m / 12.0 * np.array([by * by + bz * bz, bx * bx + bz * bz, bx * bx + by * by])
-                )
-                child = ET.SubElement(links[f"link{k}"], "body", name=f"hullbox{k}_{tag}")
-                child.set("pos", vec(0.0, self.hull_offset, zc))
-                child.set("gravcomp", "1")
-                # Full precision: MuJoCo recovers a thin side from a difference of inertias.
-                exact = " ".join(f"{x:.17g}" for x in inertia)
-                ET.SubElement(child, "inertial", pos=vec(0, 0, 0), mass=num(m), diaginertia=exact)
+            m = FLUID_MASS_FRACTION * float(self.masses[k])
+            bx, by, bz = self.coef.drag_box(float(length))
+            box = m / 12.0 * np.array([by * by + bz * bz, bx * bx + bz * bz, bx * bx + by * by])
+            child = ET.SubElement(links[f"link{k}"], "body", name=f"hullbox{k}")
+            child.set("pos", vec(0.0, e, zc))
+            # Full precision: MuJoCo recovers a thin side from a difference of inertias.
+            ET.SubElement(child, "inertial", pos=vec(0, 0, 0), mass=num(m), diaginertia=_exact(box))
+            rest = float(self.masses[k]) - m
+            shift = -m * e / rest  # the rest's centre of mass, below the link's
+            offset = np.array([1.0, 0.0, 1.0])  # d^2 E - d d^T for d along y, over d^2
+            inertia = self.inertias[k] - box - (m * e * e + rest * shift * shift) * offset
+            inertial = links[f"link{k}"].find("inertial")
+            inertial.set("pos", _exact((0.0, shift, zc)))
+            inertial.set("mass", _exact((rest,)))
+            inertial.set("diaginertia", _exact(inertia))
+
+
+def _exact(values) -> str:
+    """Numbers with 17 significant digits (round-trip exact)."""
+    return " ".join(f"{float(x):.17g}" for x in values)
 
 
 def hull_native(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> HullNative:

@@ -15,22 +15,26 @@ by MuJoCo machinery whose coefficients all come from :func:`volume_native_coeffi
   pair (b y_s^2 each);
 - **drag**: MuJoCo's inertia-box fluid model, whose quadratic drag is per body axis,
   -1/2 rho b_j b_k |v_i| v_i (b the body's equivalent inertia box): the law's structure
-  (-1/2 rho C ds |v.e| (v.e) e along t, b, u) for a level body. Each link carries two
-  welded, nearly massless child bodies (``FLUID_BODY_MASS``, weight compensated) at its
-  segment's hull centre whose inertia encodes their boxes, both of length b_z = l along the
-  link: box A (b_y = C_n h - eps across, b_x from C_t P l) carries the lateral and axial drag,
-  box B (b_x = C_n w' - box A's b_x, b_y = eps) the heave drag, so that the three areas sum
-  to C_n h l, C_n w' l and C_t P l (draft, heave width and wetted perimeter at d0). With
-  b_z = l the boxes' drag torques rho b_i (b_j^4 + b_k^4) / 64 for yaw and pitch are, to
-  O(b^4 / l^4), the law's drag on a turning segment, 1/2 rho C w l^4 / 32. The link bodies
-  themselves get an ellipsoid-model geom with zero coefficients, which switches their own
-  inertia-box drag off. No added mass (stripped by ``prepare``).
+  (-1/2 rho C ds |v.e| (v.e) e along t, b, u) for a level body. Each link carries one welded
+  child body at its segment's hull centre whose inertia encodes the box (b_z = l along the
+  link, b_y = C_n h across, b_x = C_t P l / C_n h), so that its lateral and axial areas are
+  the law's C_n h l and C_t P l (draft and wetted perimeter at d0); its mass
+  (``FLUID_MASS_FRACTION`` of the link's) is taken from its link, whose inertial is
+  corrected so that the two together have the link's mass, centre of mass and inertia.
+  With b_z = l the box's yaw drag torque rho b_y (b_x^4 + b_z^4) / 64 is, to O(b^4 / l^4),
+  the law's drag on a turning segment, 1/2 rho C_n h l^4 / 32. The heave drag is the box's
+  b_x l, a few per cent of the law's C_n w' l: a box has three areas and two of them fix its
+  sides, and a second box per link (it gave the law's heave area) cost a quarter of the step
+  and changed the gaits' speed by 0.1 % (docs/volume.md). The link bodies themselves get an
+  ellipsoid-model geom with zero coefficients, which switches their own inertia-box drag
+  off. No added mass (stripped by ``prepare``).
 
-What this cannot do (measured in docs/volume.md, "MuJoCo"): the fluid acts in the air too (a
-drop falls through "water"), the coefficients are frozen at the float of the unstretched body,
-the drag is sampled once per link (the law: four slices) and uses the link's axes (the law:
-the horizontal lateral b and u = b x t), a box's roll drag is quadratic (the law has none), and
-the buoyancy is linear in depth.
+What this cannot do (measured in docs/volume.md, "MuJoCo"): the fluid acts in the air too
+(with the small heave drag a drop lands on time, then bounces once), the coefficients are
+frozen at the float of the unstretched body, the drag is sampled once per link (the law: four
+slices) and uses the link's axes (the law: the horizontal lateral b and u = b x t), the
+quadratic heave drag is a few per cent of the law's, a box's roll drag is quadratic (the law
+has none), and the buoyancy is linear in depth.
 """
 
 from __future__ import annotations
@@ -45,12 +49,13 @@ from custom_model.water import make_water_law
 from custom_model.water.volume import hull_section
 
 DRAG_CLASS_RADIUS = 1e-3  # m: the "drag" default class's size (the links' inert geoms)
-# The drag boxes' bodies need a mass (MuJoCo infers the box from mass and inertia); their
-# weight is compensated (gravcomp), their inertia is 5e-5 of a link's mass each.
-FLUID_BODY_MASS = 1e-6  # kg
-# A box side meant to carry no area (eps above). MuJoCo floors a box side at
-# sqrt(6 mjMINVAL / m) = 7.7e-5 m for this mass: eps stays above it, and the derivation
-# counts its small areas exactly.
+# The drag boxes' bodies need a mass (MuJoCo infers the box from mass and inertia); it is
+# taken from their links (the float is unchanged): this fraction of each link's. Large
+# enough that the link's corrected centre of mass (m e / (m_link - m) off its axis) stays
+# above the offset MuJoCo's compiler rounds to zero (its "sameframe" test dropped the shift
+# of a 1e-6 kg box) and the box sides above MuJoCo's floor sqrt(6 mjMINVAL / m).
+FLUID_MASS_FRACTION = 0.01
+# The narrowest box side.
 THIN_BOX = 1e-4  # m
 
 
@@ -84,17 +89,15 @@ class VolumeNativeCoefficients:
     support_stiffness: float
     support_damping: float
 
-    def drag_boxes(self, length: float) -> tuple[np.ndarray, np.ndarray]:
-        """Boxes A and B (b_x lateral, b_y up, b_z along) [m] of a link of ``length`` [m]:
-        their areas b_y b_z, b_x b_z, b_x b_y sum to the law's C_n h l, C_n w' l, C_t P l
-        (each at least THIN_BOX wide: a drag switched off leaves eps-sized areas)."""
-        eps = THIN_BOX
-        b_y = max(self.drag_lateral - eps, eps)
-        room = b_y - eps
-        axial = self.drag_axial * length - self.drag_vertical * eps
-        b_x = max(axial / room, eps) if room > 0 else eps
-        heave = max(self.drag_vertical - b_x, eps)
-        return np.array([b_x, b_y, length]), np.array([heave, eps, length])
+    def drag_box(self, length: float) -> np.ndarray:
+        """The drag box (b_x lateral, b_y up, b_z along) [m] of a link of ``length`` [m]: its
+        areas b_y b_z and b_x b_y are the law's C_n h l and C_t P l (draft and wetted
+        perimeter at d0), b_z = l; its heave area b_x b_z = C_t P l^2 / (C_n h) is what is left
+        of the law's C_n w' l (each side at least THIN_BOX: a drag switched off leaves
+        eps-sized areas)."""
+        b_y = max(self.drag_lateral, THIN_BOX)
+        b_x = max(self.drag_axial * length / b_y, THIN_BOX)
+        return np.array([b_x, b_y, length])
 
 
 def float_depth(params: SnakeParams, water: WaterParams, length: float) -> float:

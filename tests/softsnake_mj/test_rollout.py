@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from custom_model import Gait, scenarios
+from custom_model.params import WaterParams
 from softsnake_mj import MjcfOptions, simulate
 from softsnake_mj.rollout import rollout
 
@@ -59,3 +60,20 @@ def test_what_cannot_be_batched_is_a_clear_error():
     with pytest.raises(ValueError, match="threads must be an integer >= 1"):
         rollout([_gait(0.3)], NATIVE, threads=0)
     assert rollout([], NATIVE) == []
+
+
+def test_runs_of_one_robot_share_one_compiled_model():
+    """Scenarios with equal params and water compile once (``SnakeModel.sibling``), each with
+    its own data and gait; another water gets its own model; a sibling of another robot or
+    water is a clear error."""
+    other = scenarios.gait_scenario(
+        "draggy", Gait(1.5, 1.5, 4.0, 0.5), water=WaterParams(drag_coefficient=2.0), duration=0.6
+    )
+    runs = rollout([_gait(0.3), _gait(0.9), other], NATIVE, threads=1)
+    assert runs[0].snake.model is runs[1].snake.model
+    assert runs[2].snake.model is not runs[0].snake.model
+    assert runs[0].snake.data is not runs[1].snake.data
+    assert all(r.ok for r in runs)
+    assert not np.array_equal(runs[0].states[-1], runs[1].states[-1])  # their own gaits
+    with pytest.raises(ValueError, match="params and water must be this snake's"):
+        runs[0].snake.sibling(other)

@@ -2,9 +2,11 @@
 
 Asserted only what its construction makes physics predict: the float (the linearised spring's
 force is the buoyancy at the floating depth), the small-motion frequencies (its stiffnesses are
-the waterplane's), the drag of a translating level body in any direction and the terminal
-speeds (the inertia boxes' per-axis drag is the law's). Its swimming differs from the law's
-(one drag sample per link, frozen coefficients): measured in docs/volume.md, not asserted.
+the waterplane's), the drag of a horizontally translating level body in any direction and
+the terminal speeds (the inertia boxes' per-axis drag is the law's), the chain's mass matrix
+(the boxes' mass is taken from their links). Its swimming differs from the law's (one drag
+sample per link, frozen coefficients, a small heave drag): measured in docs/volume.md, not
+asserted.
 """
 
 from __future__ import annotations
@@ -61,16 +63,18 @@ def test_native_model_carries_the_derived_support_and_drag_boxes():
     assert names[1 : nb + 1] == [f"link{k}" for k in range(nb)]  # the links keep ids 1 .. nb
     obj = mujoco.mjtObj.mjOBJ_BODY
     length = PARAMS.rest_length / 5
-    areas = np.zeros(3)
-    for tag, expected in zip("ab", coef.drag_boxes(length), strict=True):
-        box = box_of(model, mujoco.mj_name2id(model, obj, f"hullbox3_{tag}"))
-        np.testing.assert_allclose(box, expected, rtol=1e-9)
-        areas += [box[1] * box[2], box[0] * box[2], box[0] * box[1]]
+    box = box_of(model, mujoco.mj_name2id(model, obj, "hullbox3"))
+    np.testing.assert_allclose(box, coef.drag_box(length), rtol=1e-9)
+    areas = np.array([box[1] * box[2], box[0] * box[2], box[0] * box[1]])
     sec = hull_section(np.array([coef.float_depth]), WATER.hull_radius)
-    law = [sec.draft[0], sec.heave_width[0], 0.0]
-    law = np.array(law) * WATER.normal_drag_coefficient * length
-    law[2] = WATER.tangential_drag_coefficient * sec.perimeter[0] * length
-    np.testing.assert_allclose(areas, law, rtol=1e-9)  # C_n h l, C_n w' l, C_t P l
+    law_lateral = WATER.normal_drag_coefficient * sec.draft[0] * length  # C_n h l
+    law_axial = WATER.tangential_drag_coefficient * sec.perimeter[0] * length  # C_t P l
+    np.testing.assert_allclose(areas[[0, 2]], [law_lateral, law_axial], rtol=1e-9)
+    assert box[2] == pytest.approx(length, rel=1e-9)  # b_z = l: the turning segment's torque
+    # The heave area left to the box: a few per cent of the law's C_n w' l (docs/volume.md).
+    law_heave = WATER.normal_drag_coefficient * sec.heave_width[0] * length
+    assert areas[1] == pytest.approx(law_axial * length**2 / law_lateral, rel=1e-9)
+    assert areas[1] < 0.05 * law_heave
     # The links' own geoms switch the inertia-box model off for them, with zero coefficients.
     geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "hulldrag3")
     assert model.geom_fluid[geom, 0] == 1.0 and np.all(model.geom_fluid[geom, 1:] == 0.0)
@@ -82,11 +86,13 @@ def test_native_model_carries_the_derived_support_and_drag_boxes():
     assert roll == pytest.approx(WATER.density * PARAMS.gravity * area * WATER.hull_offset)
 
 
-@pytest.mark.parametrize("direction", [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (3, -1, 0.5)])
-def test_native_drag_is_the_laws_per_axis_drag_in_any_direction(direction):
-    """A straight, level body at the float translating at v: MuJoCo's total fluid force is the
-    law's quadratic drag, -1/2 rho L (C_t P |v_x| v_x, C_n h |v_y| v_y, C_n w' |v_z| v_z),
-    in every direction (the per-axis structure of the inertia-box model), to round-off."""
+@pytest.mark.parametrize("direction", [(1, 0, 0), (0, 1, 0), (1, 1, 0), (3, -1, 0), (-2, 5, 0)])
+def test_native_drag_is_the_laws_per_axis_drag_in_any_horizontal_direction(direction):
+    """A straight, level body at the float translating at v (horizontal): MuJoCo's total fluid
+    force is the law's quadratic drag, -1/2 rho L (C_t P |v_x| v_x, C_n h |v_y| v_y, 0), in
+    every horizontal direction (the per-axis structure of the inertia-box model), to
+    round-off. (Vertically the box keeps a few per cent of the law's heave drag, asserted
+    above.)"""
     snake = SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)), NATIVE)
     v = 0.05 * np.asarray(direction, float) / np.linalg.norm(direction)
     d = snake.data
@@ -94,9 +100,30 @@ def test_native_drag_is_the_laws_per_axis_drag_in_any_direction(direction):
     d.qvel[:3] = v
     mujoco.mj_forward(snake.model, d)
     coef = volume_native_coefficients(PARAMS, WATER)
-    areas = np.array([coef.drag_axial, coef.drag_lateral, coef.drag_vertical]) * BODY_LENGTH
+    areas = np.array([coef.drag_axial, coef.drag_lateral, 0.0]) * BODY_LENGTH
     expected = -0.5 * WATER.density * areas * np.abs(v) * v
     np.testing.assert_allclose(d.qfrc_fluid[:3], expected, rtol=1e-9, atol=1e-15)
+
+
+def test_native_drag_boxes_keep_the_chains_mass_matrix():
+    """The boxes' mass is taken from their links: at any pose, the chain's mass matrix and
+    centre of mass are those of the chain without boxes (the points' native model, the same
+    links), to round-off."""
+    volume = SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)), NATIVE).model
+    points = SnakeModel.build(scenarios.drop(duration=0.1), NATIVE).model
+    assert volume.nbody > points.nbody  # the boxes are there
+    q = points.qpos0.copy()
+    q[7:] += 0.1 * np.random.default_rng(1).standard_normal(points.nq - 7)
+    out = []
+    for model in (volume, points):
+        data = mujoco.MjData(model)
+        data.qpos[:] = q
+        mujoco.mj_forward(model, data)
+        mass = np.zeros((model.nv, model.nv))
+        mujoco.mj_fullM(model, data, mass)
+        out.append((mass, data.subtree_com[1].copy()))
+    np.testing.assert_allclose(out[0][0], out[1][0], rtol=0, atol=1e-12 * np.abs(out[1][0]).max())
+    np.testing.assert_allclose(out[0][1], out[1][1], rtol=0, atol=1e-12)
 
 
 def test_native_drop_floats_at_the_depth_with_support_equal_to_weight():
