@@ -17,11 +17,12 @@ def test_native_drop_deviation_covers_only_its_metrics() -> None:
 
 
 def test_volume_native_drop_deviation_is_its_own() -> None:
-    """The volume law's native variant has its own entry (mode "volume/native"): the points
-    law's native entry does not cover it, and a floating-depth failure is never a deviation."""
-    paths = ["head_rms", "head_max", "tail_rms", "tail_max", "com_rms", "com_max"]
-    d = deviation_of("volume/native", "drop", [*paths, "water_fz_rms"])
+    """The volume law's native variant has its own entry (mode "volume/native"), for the water
+    force alone (its drop lands on time: a path failure is a failure); the points law's native
+    entry does not cover it, and a floating-depth failure is never a deviation."""
+    d = deviation_of("volume/native", "drop", ["water_fz_rms"])
     assert d is not None and d.mode == "volume/native"
+    assert deviation_of("volume/native", "drop", ["head_max", "water_fz_rms"]) is None
     assert deviation_of("native", "drop", ["head_rms"]) is None  # the points law's entry
     assert deviation_of("volume/native", "drop", ["equilibrium_depth_volume"]) is None
     assert deviation_of("volume/native", "gait2", ["head_rms"]) is None
