@@ -29,10 +29,12 @@ DEVIATIONS: tuple[Deviation, ...] = (
     Deviation(
         "native",
         "drop",
-        ("head_max", "tail_max", "com_max", "water_fz_rms"),
-        "MuJoCo's fluid model has no free surface: the lumped drag spheres act in the air too, "
-        "so the falling snake reaches the water at ~1 m/s instead of 2.4 m/s and lands late "
-        "(its float and its swimming are unaffected).",
+        ("water_fz_rms",),
+        "MuJoCo's fluid model has no free surface. The drag needles keep a tenth of the law's "
+        "drag for a vertical motion (the fraction at which every integrator stays stable), so "
+        "the falling snake meets a little drag in the air, where the law has none, and little "
+        "in the splash, where the law's drag of the wet points is ten times larger: it lands "
+        "on time (paths within tolerance) but its water force differs over the splash.",
         "docs/mujoco.md, 'Water models'",
     ),
     Deviation(

@@ -23,7 +23,7 @@ links only. <b>equality</b> coupling keeps the joints of a module equal,
 so the chain inscribes the reference's arc: the shape errors (bend, extension) fall with order 2,
 the chord error of a polygon. The path errors level off where the chain stops dominating: the
 physics step (MuJoCo's integrators are first order; the timestep rows show how much a 4 times
-smaller step removes), the lumped support and drag of the native water (one drag sphere per
+smaller step removes), the lumped support and drag of the native water (one drag needle per
 link, two support actuators per two links), and the gait's pressure step at t = 0, which
 throws the body sideways at joint rates of ~20 rad/s, where first-order momentum errors are
 largest.</p>

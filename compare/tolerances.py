@@ -191,7 +191,7 @@ ENVELOPE_TARGETS: dict[str, dict[str, Tolerance]] = {
         "speed_error": Tolerance(
             0.0,
             0.10,
-            "Speed error as for the points path, 10 %: native lumps the law (one drag sphere "
+            "Speed error as for the points path, 10 %: native lumps the law (one drag needle "
             "per link, two support actuators per two links) and has no free surface (issue 12).",
         ),
         "head_rms": Tolerance(

@@ -35,7 +35,7 @@
       <general gainprm="0" biastype="affine" forcelimited="true" forcerange="0 1000000000" ctrllimited="false" group="4" />
     </default>
     <default class="drag">
-      <geom type="sphere" contype="0" conaffinity="0" mass="0" size="0.001" group="5" fluidshape="ellipsoid" />
+      <geom type="ellipsoid" contype="0" conaffinity="0" mass="0" size="0.000316227766017 0.00316227766017 0.000316227766017" group="5" fluidshape="ellipsoid" />
     </default>
   </default>
   <asset>

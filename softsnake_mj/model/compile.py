@@ -70,8 +70,8 @@ def scene_mjcf(
 def strip_added_mass(model: mujoco.MjModel) -> None:
     """Zero the virtual mass and inertia of the ellipsoid fluid geoms of a compiled model.
 
-    MuJoCo gives every ellipsoid fluid geom the added mass of its shape (2e-6 kg for the
-    1-mm drag spheres, ``geom_fluid[:, 6:12]``; MJCF cannot set it). The points law has none,
+    MuJoCo gives every ellipsoid fluid geom the added mass of its shape (~1e-6 kg for the
+    drag needles, ``geom_fluid[:, 6:12]``; MJCF cannot set it). The points law has none,
     and without it the step is cheaper (``docs/mujoco.md``, "Water models"). The committed
     MJCF keeps MuJoCo's values: a model compiled from those files differs by this added mass.
     """

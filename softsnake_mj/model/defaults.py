@@ -11,7 +11,7 @@ import xml.etree.ElementTree as ET
 
 from custom_model.params import SnakeParams
 
-from ..water.coefficients import NativeCoefficients
+from ..water.coefficients import NativeCoefficients, drag_semi_axes
 from .geometry import mid_extension
 from .xmlfmt import num, vec
 
@@ -113,7 +113,7 @@ def coupling_defaults(
 def native_defaults(top: ET.Element, coef: NativeCoefficients) -> None:
     """Classes ``support`` (a site and the clamped spring-damper actuator that pushes it up
     while it is below the surface, ``softsnake_mj.model.native``) and ``drag``
-    (ellipsoid-fluid spheres) of the native water."""
+    (ellipsoid-fluid needles, ``water.coefficients.drag_semi_axes``) of the native water."""
     cls = _cls(top, "support", "site", size=SUPPORT_SITE_SIZE, group="4", rgba="0.2 0.6 1 1")
     # force = clamp(b1 (z - z_s) + b2 dz/dt, 0, limit): gain 0 (no control), an affine bias
     # per actuator (its stiffness and damping), never a pull.
@@ -131,11 +131,11 @@ def native_defaults(top: ET.Element, coef: NativeCoefficients) -> None:
         top,
         "drag",
         "geom",
-        type="sphere",
+        type="ellipsoid",
         contype="0",
         conaffinity="0",
         mass="0",
-        size=num(coef.drag_sphere_radius),
+        size=vec(*drag_semi_axes(coef.drag_sphere_radius)),
         group="5",
         fluidshape="ellipsoid",
     )

@@ -1,4 +1,4 @@
-"""The native water on the links: lumped support actuators and fluid-drag spheres.
+"""The native water on the links: lumped support actuators and fluid-drag needles.
 
 One support stands for the n points of one keel row on SUPPORT_LINKS consecutive bodies: a
 site at their straight-pose centroid, carried by the first of those bodies that carries
@@ -6,10 +6,11 @@ points, and a ``general`` actuator with a site transmission measured from the wo
 ``surface`` site, whose affine bias -n k_w (z - z_s) - n c_w dz/dt is clamped to [0, limit]
 (the points law's spring-damper that never pulls; the law is linear, so while its points are
 wet it gives their exact resultant force, less their spread's pitch moment: SUPPORT_LINKS
-below). One drag sphere stands for each body's
-keel points. Only the keel rows carry a support: no other row ever wets in the validation
-envelope, and an actuator costs per step whether it pushes or not (``docs/mujoco.md``,
-"Water models").
+below). One drag needle (a vertical ellipsoid, ``water.coefficients.drag_semi_axes``: the
+sphere's drag for any motion with a horizontal component, a tenth of it for a vertical one)
+stands for each body's keel points. Only the keel rows carry a support: no other row ever
+wets in the validation envelope, and an actuator costs per step whether it pushes or not
+(``docs/mujoco.md``, "Water models").
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ def native_groups(
 ) -> tuple[list[tuple[int, int, np.ndarray]], list[tuple[int, np.ndarray]]]:
     """Lumping of the native water on a chain of ``nb`` bodies: (carrier body, row, points)
     per support (a keel row on one of :func:`support_groups`, carried by the first of its
-    bodies that carries points) and (body, points) per drag sphere (the body's points on the
+    bodies that carries points) and (body, points) per drag needle (the body's points on the
     keel rows)."""
     idx = np.arange(skin_body.size)
     support, drag = [], []
@@ -92,7 +93,7 @@ class NativeLayout:
 
 
 def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoefficients) -> None:
-    """The support sites and the drag sphere of link k (classes ``support`` and ``drag``).
+    """The support sites and the drag needle of link k (classes ``support`` and ``drag``).
 
     Under the volume law ``coef`` is a :class:`~softsnake_mj.model.hull_native.HullNative`,
     which places its own (docs/volume.md, "MuJoCo").

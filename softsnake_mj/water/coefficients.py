@@ -15,6 +15,22 @@ from custom_model.params import WaterParams
 from custom_model.water import PointsLaw
 
 DRAG_SPHERE_RADIUS = 1e-3  # m
+# The drag geom is a vertical needle, not a sphere: an ellipsoid of semi-axes
+# (a / sqrt(r), a sqrt(r), a / sqrt(r)) in the link's frame (y up) projects pi a^2 for any
+# horizontal motion, the sphere's area, and pi a^2 / r for a vertical one. MuJoCo's fluid
+# has no free surface; a vertical drag acts on a falling snake in the air, where the law
+# has none (docs/mujoco.md, "Water models"). VERTICAL_DRAG_FRACTION is 1 / r: the smallest
+# tried at which the drop stays stable under every integrator (the projected area changes
+# from pi a^2 / r to pi a^2 as a vertical motion tilts by 1 / r, a steep velocity
+# derivative for the implicit ones: at 1/30 and 1/100 implicitfast and discrete diverged).
+VERTICAL_DRAG_FRACTION = 0.1
+
+
+def drag_semi_axes(radius: float) -> np.ndarray:
+    """Semi-axes (lateral, up, along) [m] of the drag needle of equivalent radius ``radius``
+    [m]: horizontal projected area pi radius^2, vertical VERTICAL_DRAG_FRACTION times it."""
+    root = math.sqrt(VERTICAL_DRAG_FRACTION)
+    return np.array([radius * root, radius / root, radius * root])
 
 
 @dataclass(frozen=True)
@@ -22,7 +38,8 @@ class NativeCoefficients:
     """MuJoCo parameters of the native water derived from the points law.
 
     Attributes:
-        drag_sphere_radius: radius a of the fluid-drag spheres [m].
+        drag_sphere_radius: equivalent radius a of the fluid-drag needles [m]: their
+            horizontal projected area is pi a^2 (``drag_semi_axes``).
         blunt_drag: ellipsoid-model C_blunt = C_D A / (2 pi a^2) [-].
         support_stiffness, support_damping: k_w [N/m] and c_w [N s/m] per point.
     """
@@ -57,8 +74,9 @@ class NativeCoefficients:
 def native_coefficients(water: WaterParams) -> NativeCoefficients:
     """The native water's coefficients, read from the points law's object for ``water``.
 
-    MuJoCo's blunt drag on a sphere of radius a is rho C_blunt (pi a^2) |v| v (no 1/2), so
-    C_blunt = C_D A / (2 pi a^2) per point gives the law's 1/2 C_D rho A |v| v; the support
+    MuJoCo's blunt drag on an ellipsoid is rho C_blunt A_proj |v| v (no 1/2), A_proj = pi a^2
+    for the needle moving with any horizontal component, so C_blunt = C_D A / (2 pi a^2) per
+    point gives the law's 1/2 C_D rho A |v| v (a vertical fall: 1 / r of it); the support
     actuators keep the law's k_w, c_w (``docs/mujoco.md``, "Water models").
     """
     law = PointsLaw(water)  # the law the native water approximates, whatever water.model says

@@ -7,9 +7,11 @@ from compare.deviations import DEVIATIONS, deviation_of
 
 
 def test_native_drop_deviation_covers_only_its_metrics() -> None:
-    d = deviation_of("native", "drop", ["head_max", "water_fz_rms"])
+    d = deviation_of("native", "drop", ["water_fz_rms"])
     assert d is not None and d.mode == "native" and d.scenario == "drop"
-    # any metric outside the list, another scenario or another mode fails as before
+    # any metric outside the list (the paths: the needles land it on time), another scenario
+    # or another mode fails as before
+    assert deviation_of("native", "drop", ["head_max", "water_fz_rms"]) is None
     assert deviation_of("native", "drop", ["head_max", "equilibrium_depth"]) is None
     assert deviation_of("native", "gait1", ["head_max"]) is None
     assert deviation_of("points", "drop", ["head_max"]) is None

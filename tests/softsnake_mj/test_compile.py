@@ -27,6 +27,7 @@ from softsnake_mj.model.controls import pressure_count
 from softsnake_mj.model.scene import LIGHT_NAME
 from softsnake_mj.simulate import SnakeModel
 from softsnake_mj.water import SUPPORTED_LAWS, acting_water
+from softsnake_mj.water.coefficients import drag_semi_axes
 
 DATA = Path(__file__).parent / "data"
 # Name tables differ (named light, new default classes); no number depends on them.
@@ -45,7 +46,10 @@ def _numeric_fields(model: mujoco.MjModel) -> dict[str, np.ndarray]:
 
 
 def _assert_same_pressures_and_drag(old: mujoco.MjModel, new: mujoco.MjModel) -> None:
-    """The first 2 n actuators (the pressures) and every drag geom equal, field by field."""
+    """The first 2 n actuators (the pressures) equal, field by field; every drag geom at the
+    same place with the same coefficients, the sphere of radius a now the needle of
+    equivalent radius a (``drag_semi_axes``; its added mass, ``geom_fluid[6:12]``, follows
+    the shape and is stripped by ``compile_model``)."""
     n = 2 * SnakeParams().n_modules
     for name in dir(old):
         if name.startswith("actuator_") and isinstance(getattr(old, name), np.ndarray):
@@ -54,8 +58,12 @@ def _assert_same_pressures_and_drag(old: mujoco.MjModel, new: mujoco.MjModel) ->
     assert drags
     for geom in drags:
         i, j = old.geom(geom).id, new.geom(geom).id
-        for field in ("geom_size", "geom_pos", "geom_fluid", "geom_type", "geom_group"):
+        for field in ("geom_pos", "geom_group"):
             np.testing.assert_array_equal(getattr(old, field)[i], getattr(new, field)[j], geom)
+        np.testing.assert_array_equal(old.geom_fluid[i, :6], new.geom_fluid[j, :6], geom)
+        assert old.geom_type[i] == mujoco.mjtGeom.mjGEOM_SPHERE
+        assert new.geom_type[j] == mujoco.mjtGeom.mjGEOM_ELLIPSOID
+        np.testing.assert_allclose(new.geom_size[j], drag_semi_axes(old.geom_size[i, 0]), 1e-11)
 
 
 @pytest.mark.parametrize("water", ["points", "native"])

@@ -9,11 +9,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from custom_model import SnakeParams, WaterParams, scenarios
+from custom_model import Gait, SnakeParams, WaterParams, scenarios
 from softsnake_mj import MjcfOptions, NativeCoefficients, native_coefficients, simulate
 from softsnake_mj.model import derive_timestep, stability_limit
 from softsnake_mj.model.assemble import probe_model
 from softsnake_mj.model.timestep import RELAXATION_STEPS, SAFETY_NATIVE
+from softsnake_mj.simulate import SnakeModel
+from softsnake_mj.water.coefficients import VERTICAL_DRAG_FRACTION
 
 DEFAULT = native_coefficients(WaterParams())
 
@@ -55,24 +57,29 @@ def test_none_means_derived() -> None:
     np.testing.assert_array_equal(a.com, b.com)
 
 
-@pytest.mark.parametrize("scale", [0.25, 4.0])
-def test_blunt_drag_scales_the_fall(scale: float) -> None:
-    """Before contact the only water force is the keel drag k |v| v, k = 62 C_D rho A / 2 for
-    the derived blunt_drag, and proportional to it (the drag is linear in C_blunt), so the
-    fall is z = z0 - ln(cosh(t sqrt(g k / M))) M / k with k scaled: more drag falls slower,
-    to the O(dt) semi-implicit Euler bound g t dt / 2 of test_free_fall_before_contact."""
-    sc = scenarios.drop()
-    base = _fall(None)
-    scaled = _fall(dataclasses.replace(DEFAULT, blunt_drag=scale * DEFAULT.blunt_drag))
-    dt = scaled.metadata["solver"]["timestep"]
-    t, g, z0 = scaled.t, sc.params.gravity, sc.q0[2]
+@pytest.mark.parametrize("scale", [1.0, 0.25, 4.0])
+def test_drag_needle_is_the_laws_drag_horizontally_and_small_vertically(scale: float) -> None:
+    """The drag needles of the floating straight body translating at v: MuJoCo's total fluid
+    force is the law's -k |v| v (k = 62 C_D rho A / 2, times the blunt_drag's scale) in every
+    horizontal direction and VERTICAL_DRAG_FRACTION of it for a vertical motion, to round-off
+    (the needles project the sphere's area pi a^2 horizontally); the per-point report sums to
+    it (MuJoCo's projected-area formula in the readout)."""
+    sc = scenarios.gait_scenario("still", Gait(0.0, 0.0, 1.0, 0.0), duration=0.1)
+    coef = dataclasses.replace(DEFAULT, blunt_drag=scale * DEFAULT.blunt_drag)
+    snake = SnakeModel.build(sc, MjcfOptions(water="native", native=coef))
     w = sc.water
-    kappa = scale * 62 * 0.5 * w.drag_coefficient * w.density * w.point_area / sc.params.total_mass
-    exact = z0 - np.log(np.cosh(t * np.sqrt(g * kappa))) / kappa
-    assert np.all(np.abs(scaled.com[:, 2] - exact) <= g * t * dt / 2 + 1e-9)
-    # The predicted direction, by far more than the discretisation bound.
-    gap = scaled.com[-1, 2] - base.com[-1, 2]
-    assert (gap > 0) == (scale > 1) and abs(gap) > 10 * g * t[-1] * dt / 2
+    k = scale * 62 * 0.5 * w.drag_coefficient * w.density * w.point_area
+    d = snake.data
+    for direction, gain in (((1, 0, 0), 1.0), ((0.6, -0.8, 0), 1.0), ((0, 0, 1), None)):
+        gain = VERTICAL_DRAG_FRACTION if gain is None else gain
+        v = 0.05 * np.asarray(direction, float)
+        d.qvel[:] = 0.0
+        d.qvel[:3] = v
+        mujoco.mj_forward(snake.model, d)
+        expected = -gain * k * np.linalg.norm(v) * v
+        np.testing.assert_allclose(d.qfrc_fluid[:3], expected, rtol=1e-9, atol=1e-15)
+        drag = snake.native_point_forces().sum(axis=0) - d.qfrc_actuator[:3]
+        np.testing.assert_allclose(drag, d.qfrc_fluid[:3], rtol=1e-9, atol=1e-15)
 
 
 def _limit(water: str, integrator: str) -> float:

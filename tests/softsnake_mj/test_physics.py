@@ -15,6 +15,7 @@ from softsnake_mj.model import rest_shape_prediction, stability_limit
 from softsnake_mj.model.assemble import probe_model
 from softsnake_mj.model.root import joint_addresses
 from softsnake_mj.simulate import SnakeModel
+from softsnake_mj.water.coefficients import VERTICAL_DRAG_FRACTION
 
 REST_PRESSURES = (3.0, 0.0, 2.4, 0.6, 0.5, 2.0)  # bar: the largest bend and two others
 
@@ -62,11 +63,12 @@ def test_free_fall_before_contact(water: str) -> None:
     """Until the lowest skin row (r sin 252 deg below the base) reaches the surface at
     t = sqrt(2 (0.3 - 0.951 r) / g) = 0.242 s, "points" falls freely: semi-implicit Euler
     gives exactly z_n = z0 - g dt^2 n (n + 1) / 2, i.e. z0 - g t^2/2 - g t dt / 2. "native"
-    has MuJoCo's fluid drag everywhere (no free surface): the keel drag k = 62 C_D rho A / 2
-    = 3.1 kg/m, so z = z0 - ln(cosh(t sqrt(g k / M))) M / k, within the same O(dt) bound."""
+    has MuJoCo's fluid drag everywhere (no free surface), but its drag needles give a vertical
+    motion VERTICAL_DRAG_FRACTION of the keel drag k = 62 C_D rho A / 2 = 3.1 kg/m, so
+    z = z0 - ln(cosh(t sqrt(g k' / M))) M / k' with k' = k / 100, within the same O(dt)
+    bound: nearly a free fall, as the reference's."""
     sc = scenarios.drop(duration=0.2)
-    # one step size; the native drag implicit (implicitfast): Euler's explicit drag lags by
-    # another O(dt) term the bound below does not carry (measured 2.9 mm low at 0.2 s)
+    # one step size; the native drag implicit (implicitfast), the scheme of the bound below
     integrator = "implicitfast" if water == "native" else "Euler"
     tr = simulate(sc, MjcfOptions(water=water, integrator=integrator, transient_substeps=1))
     dt = tr.metadata["solver"]["timestep"]
@@ -81,10 +83,9 @@ def test_free_fall_before_contact(water: str) -> None:
     else:
         water_p = sc.water
         k = 62 * 0.5 * water_p.drag_coefficient * water_p.density * water_p.point_area
-        kappa = k / sc.params.total_mass
+        kappa = VERTICAL_DRAG_FRACTION * k / sc.params.total_mass
         exact = z0 - np.log(np.cosh(t * np.sqrt(g * kappa))) / kappa
         assert np.all(np.abs(z - exact) <= g * t * dt / 2 + 1e-9)
-        assert np.abs(z[-1] - (z0 - g * t[-1] ** 2 / 2)) > 5e-3  # the drag is really there
 
 
 @pytest.mark.parametrize(("water", "tol"), [("points", 0.005), ("native", 0.02)])
