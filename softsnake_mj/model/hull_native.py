@@ -23,7 +23,7 @@ from ..options import MjcfOptions
 from ..water.volume_native import FLUID_MASS_FRACTION, VolumeNativeCoefficients
 from .geometry import ChainGeometry
 from .native import support_groups
-from .xmlfmt import num, vec
+from .xmlfmt import vec
 
 
 @dataclass(frozen=True)
@@ -113,7 +113,9 @@ class HullNative:
             child = ET.SubElement(links[f"link{k}"], "body", name=f"hullbox{k}")
             child.set("pos", vec(0.0, e, zc))
             # Full precision: MuJoCo recovers a thin side from a difference of inertias.
-            ET.SubElement(child, "inertial", pos=vec(0, 0, 0), mass=num(m), diaginertia=_exact(box))
+            ET.SubElement(
+                child, "inertial", pos=vec(0, 0, 0), mass=_exact((m,)), diaginertia=_exact(box)
+            )
             rest = float(self.masses[k]) - m
             shift = -m * e / rest  # the rest's centre of mass, below the link's
             offset = np.array([1.0, 0.0, 1.0])  # d^2 E - d d^T for d along y, over d^2
