@@ -25,18 +25,15 @@ def _gait(delta: float, duration: float = 0.6):
     [
         (MjcfOptions(water="native", transient_substeps=1), 0.0, 0.0),
         (MjcfOptions(), 0.0, 0.0),  # the points plugin, the start refined: no constraint solve
-        # The refined start is a second rollout call, which cannot carry the contact solver's
-        # warmstart over, and a sample's native forces are re-solved from another warmstart:
-        # states within round-off (measured 2e-13 m), contact forces within the CG solver's
-        # convergence (measured 2e-4 N of ~0.05 N per point).
-        (NATIVE, 1e-12, 1e-3),
+        # The refined start is a second rollout call; the native support is actuators (no
+        # constraint solve, no warmstart to carry over): the same floats.
+        (NATIVE, 0.0, 0.0),
     ],
     ids=["native", "points-plugin", "native-refined-start"],
 )
 def test_batch_reproduces_simulate_bit_for_bit(options, atol, force_atol):
     """Same compiled model, initial state, controls and step count as ``simulate``: every
-    sample is the same float (two gaits in one call, on two threads), but for the refined
-    start of a model with contacts (the parameters)."""
+    sample is the same float (two gaits in one call, on two threads)."""
     batch = [_gait(math.pi / 4), _gait(math.pi / 2)]
     runs = rollout(batch, options, threads=2)
     assert [r.scenario for r in runs] == batch
