@@ -71,7 +71,8 @@ def test_native_model_carries_the_derived_support_and_drag_boxes():
     law_axial = WATER.tangential_drag_coefficient * sec.perimeter[0] * length  # C_t P l
     np.testing.assert_allclose(areas[[0, 2]], [law_lateral, law_axial], rtol=1e-9)
     assert box[2] == pytest.approx(length, rel=1e-9)  # b_z = l: the turning segment's torque
-    # The heave area left to the box: a few per cent of the law's C_n w' l (docs/volume.md).
+    # The heave area left to the box: a few per cent of the law's C_n w' l, growing with the
+    # link (4.6 % at these 5 links, 1.9 % at 10; docs/volume.md).
     law_heave = WATER.normal_drag_coefficient * sec.heave_width[0] * length
     assert areas[1] == pytest.approx(law_axial * length**2 / law_lateral, rel=1e-9)
     assert areas[1] < 0.05 * law_heave
