@@ -75,15 +75,16 @@ def test_world_does_not_depend_on_its_neighbours(batch):
 
 
 def test_batch_equals_single_runs(batch):
-    """Each world equals its scenario run alone up to float32 round-off: MuJoCo Warp splits
-    the constraint Hessian's atomic sums by batch size (``_jtdaj_groups_per_world``), so a
-    1-world run adds in another order. Measured 2.6e-6 m on the CoM over this run, against
-    1.5e-5 m between float32 Warp and float64 C (docs/warp.md); bound 1e-5 m, 1e-5 rad."""
+    """The first and the last world each equal their scenario run alone, float for float: the
+    native model has no constraint rows (its support is actuators), so no sum depends on the
+    batch size. (With the contact support of before, MuJoCo Warp split the constraint
+    Hessian's atomic sums by batch size and the worlds agreed to 2.6e-6 m.) Two worlds, not
+    four: a 1-world run on the CPU device costs ~20 s."""
     scs, trajs = batch
-    for sc, traj in zip(scs, trajs, strict=True):
-        (single,) = evaluate_batch([sc], OPTIONS, device="cpu")
-        np.testing.assert_allclose(single.com, traj.com, rtol=0, atol=1e-5)
-        np.testing.assert_allclose(single.bend, traj.bend, rtol=0, atol=1e-5)
+    for i in (0, len(scs) - 1):
+        (single,) = evaluate_batch([scs[i]], OPTIONS, device="cpu")
+        np.testing.assert_array_equal(single.com, trajs[i].com)
+        np.testing.assert_array_equal(single.bend, trajs[i].bend)
 
 
 def test_divergence_names_world_and_time():
