@@ -26,7 +26,7 @@ other load (rerun on an idle machine before quoting them).
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import importlib
 import os
 import sys
 import time
@@ -48,18 +48,10 @@ from softsnake_mj import simulate as simulate_mujoco  # noqa: E402
 from softsnake_mj.rollout import rollout  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 
-
-def _sibling(name: str):
-    """benchmarks/NAME.py as a module (imported by path: mujoco.py would shadow mujoco)."""
-    path = os.path.join(_HERE, f"{name}.py")
-    spec = importlib.util.spec_from_file_location(f"bench_{name}", path)
-    module = importlib.util.module_from_spec(spec)
-    saved = list(sys.path)
-    try:
-        spec.loader.exec_module(module)
-    finally:
-        sys.path[:] = saved
-    return module
+# benchmarks/mujoco.py's rollout timing, imported through the repository root (as a plain
+# "mujoco" from this folder it would shadow the mujoco package, which the path edit above
+# prevents); its batch size and duration are set to this benchmark's where it is called.
+mujoco_bench = importlib.import_module("benchmarks.mujoco")  # noqa: E402
 
 
 LAWS = ("points", "volume")
@@ -98,9 +90,9 @@ def rtf(variant: str, law: str, duration: float | None) -> float | None:
         ctrl = snake.controls(np.arange(int(round(BATCH_SECONDS / dt))) * dt)
         return BATCH_SECONDS / _timed(lambda: snake.advance(ctrl, 0.0))
     if variant in ("native-1-thread", "native-2-threads"):
-        bench = _sibling("mujoco")
-        bench.BATCH, bench.SECONDS = BATCH, BATCH_SECONDS
-        return bench.batch_native(short, native, threads=1 if "1" in variant else THREADS)
+        mujoco_bench.BATCH, mujoco_bench.SECONDS = BATCH, BATCH_SECONDS
+        threads = 1 if "1" in variant else THREADS
+        return mujoco_bench.batch_native(short, native, threads=threads)
     batch = [short] * BATCH
     rollout(batch[:1], native, threads=1)  # warm up (model compilation, thread pool)
     wall = _timed(lambda: rollout(batch, native, threads=THREADS))
