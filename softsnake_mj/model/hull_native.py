@@ -1,10 +1,10 @@
-"""The native volume water on each link: three support sites (actuators) and a drag box.
+"""The native volume water on each link: two support sites (actuators) and a drag box.
 
 The coefficients are :func:`softsnake_mj.water.volume_native.volume_native_coefficients`'s;
 this module places them on the chain: each body stands for its segment of the rest backbone
 (interior links [-h, h] about their node, the tail [0, h], the head [-h, 0]), and carries,
-at the segment's centre, the three support sites (class ``support``, each with its clamped
-spring-damper actuator, as the points' native support), an inert
+beside the segment's centre, the two support sites of its group (class ``support``, each with
+its clamped spring-damper actuator, as the points' native support), an inert
 ellipsoid-model geom (class ``drag``, zero coefficients: no inertia-box drag of its own) and
 a welded child body whose inertia box is the drag (at the hull centre, e above the neutral
 axis; its mass is taken from the link). ``docs/volume.md``, "MuJoCo".
@@ -24,6 +24,8 @@ from ..water.volume_native import FLUID_MASS_FRACTION, VolumeNativeCoefficients
 from .geometry import ChainGeometry
 from .native import support_groups
 from .xmlfmt import vec
+
+SITE_TAGS = ("l", "r")  # the two support sites of a group, at +y_s and -y_s
 
 
 @dataclass(frozen=True)
@@ -71,32 +73,33 @@ class HullNative:
 
     def geoms(self, body: ET.Element, k: int) -> None:
         """Link k's inert ellipsoid-model geom ``hulldrag{k}`` and, on a carrier, its group's
-        support sites ``hull{k}_c``, ``hull{k}_l``, ``hull{k}_r`` (their actuators:
-        :meth:`supports`)."""
+        support sites ``hull{k}_l``, ``hull{k}_r`` (their actuators: :meth:`supports`)."""
         c = self.coef
         for carrier, _, zc in self.support_groups():
             if carrier != k:
                 continue
-            for tag, x in (("c", 0.0), ("l", c.lateral_offset), ("r", -c.lateral_offset)):
+            for tag, x in zip(SITE_TAGS, (c.lateral_offset, -c.lateral_offset), strict=True):
                 site = ET.SubElement(body, "site", {"name": f"hull{k}_{tag}", "class": "support"})
                 site.set("pos", vec(x, c.contact_height, zc))
         # Inert ellipsoid-model geom: switches the link's own inertia-box drag off.
         inert = ET.SubElement(body, "geom", {"name": f"hulldrag{k}", "class": "drag"})
         inert.set("fluidcoef", "0 0 0 0 0")
 
-    def supports(self) -> list[tuple[str, float, float]]:
-        """(site, stiffness [N/m], damping [N s/m]) of each support actuator: per group of
-        length l, half the waterplane stiffness K = (K / l) l at the centre and a quarter at
-        each side, the heave damping at the centre and the roll damping at the sides."""
-        c, out = self.coef, []
-        for k, length, _ in self.support_groups():
-            stiff = c.stiffness * length
-            out += [
-                (f"hull{k}_c", 0.5 * stiff, c.damping_centre * length),
-                (f"hull{k}_l", 0.25 * stiff, c.damping_side * length),
-                (f"hull{k}_r", 0.25 * stiff, c.damping_side * length),
-            ]
-        return out
+    def supports(self) -> list[tuple[str, float, float, float]]:
+        """(site, force at the surface [N], stiffness [N/m], damping [N s/m]) of each support
+        actuator: per group of length l, half of the float's offset, waterplane stiffness
+        and heave damping (each per length times l) on each of its two sites."""
+        c = self.coef
+        return [
+            (
+                f"hull{k}_{tag}",
+                0.5 * c.buoyancy_offset * length,
+                0.5 * c.stiffness * length,
+                0.5 * c.damping * length,
+            )
+            for k, length, _ in self.support_groups()
+            for tag in SITE_TAGS
+        ]
 
     def fluid_bodies(self, root: ET.Element) -> None:
         """Each link's drag box as a welded child body ``hullbox{k}`` at its segment's hull

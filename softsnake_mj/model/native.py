@@ -115,14 +115,17 @@ def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoe
     drag_geom.set("fluidcoef", vec(blunt, 0, 0, 0, 0))
 
 
-def supports(layout: NativeLayout, coef: NativeCoefficients) -> list[tuple[str, float, float]]:
-    """(site name, stiffness [N/m], damping [N s/m]) of every support actuator, by body: n k_w
-    and n c_w for the n points a site stands for (the native volume's own, ``HullNative``)."""
+def supports(
+    layout: NativeLayout, coef: NativeCoefficients
+) -> list[tuple[str, float, float, float]]:
+    """(site name, force at the surface [N], stiffness [N/m], damping [N s/m]) of every support
+    actuator, by body: 0, n k_w and n c_w for the n points a site stands for (the points' law
+    is zero at the surface; the native volume's own: ``HullNative.supports``)."""
     if hasattr(coef, "supports"):
         return coef.supports()
     k_w, c_w = coef.support_stiffness, coef.support_damping
     return [
-        (f"support{k}_{row}", k_w * rows.size, c_w * rows.size)
+        (f"support{k}_{row}", 0.0, k_w * rows.size, c_w * rows.size)
         for k in sorted(layout.support)
         for row, rows in layout.support[k]
     ]
@@ -137,11 +140,11 @@ def support_actuators(
     world = root.find("worldbody")
     ET.SubElement(world, "site", {"name": "surface", "class": "support"}, pos=vec(0, 0, surface_z))
     act = root.find("actuator")
-    for name, stiffness, damping in supports(layout, coef):
+    for name, offset, stiffness, damping in supports(layout, coef):
         ET.SubElement(
             act,
             "general",
             {"name": name, "class": "support", "site": name, "refsite": "surface"},
             gear="0 0 1 0 0 0",
-            biasprm=vec(0, -stiffness, -damping),
+            biasprm=vec(offset, -stiffness, -damping),
         )

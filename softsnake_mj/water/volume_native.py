@@ -3,16 +3,18 @@
 For batched or GPU rollouts (no Python in the step) the volume law is replaced, per link body,
 by MuJoCo machinery whose coefficients all come from :func:`volume_native_coefficients`:
 
-- **support**: three support sites at the body's segment centre, each pushed up by a
+- **support**: two support sites beside the body's segment centre, each pushed up by a
   clamped spring-damper actuator measured from the surface (as the points' native
   support, ``softsnake_mj.model.native``), linearised about the floating depth d0
   (rho A(d0) L = n m): a linear spring of the waterplane stiffness K = rho g w(d0) l per
-  body (l its share of the rest length) whose force is the buoyancy rho g A(d0) l at d0, so
-  its sites sit A(d0)/w(d0) - d0 below the hull centre; half of K on a centre site, a quarter
-  on each of two sites at +-y_s beside it, with y_s^2 = 2 A (A / w - d0) / w so that the
-  pair's roll stiffness minus the springs' pendulum term is the buoyancy's rho g A e l. The
-  heave damping c_v w l sits on the centre site, the roll damping c_r (A / pi R^2) l on the
-  pair (b y_s^2 each);
+  body (l its share of the rest length) whose force is the buoyancy F = rho g A(d0) l at d0,
+  and the heave damping C = c_v w l, half of each on a site at +-y_s. Two sites have the
+  four linear terms of the law's float: the pair's roll damping C y_s^2 is the law's
+  c_r (A / pi R^2) l for y_s^2 = c_r (A / pi R^2) / (c_v w), and its roll stiffness
+  K y_s^2 + F z_s (z_s the sites' height above the neutral axis: the forces' pendulum term)
+  is the buoyancy's F e for sites delta = K y_s^2 / F below the hull centre; the bias
+  offset of each actuator makes its force F / 2 at d0 wherever the site sits (the spring
+  then reaches zero where the linearised buoyancy does, A / w - d0 above the surface);
 - **drag**: MuJoCo's inertia-box fluid model, whose quadratic drag is per body axis,
   -1/2 rho b_j b_k |v_i| v_i (b the body's equivalent inertia box): the law's structure
   (-1/2 rho C ds |v.e| (v.e) e along t, b, u) for a level body. Each link carries one welded
@@ -66,10 +68,11 @@ class VolumeNativeCoefficients:
     Attributes:
         drag_sphere_radius: size of the "drag" default class [m] (the links' inert geoms).
         float_depth: d0, the hull-centre depth of the unstretched float [m].
-        contact_height: height of the support sites above the neutral axis [m] (< 0).
-        lateral_offset: y_s of the side sites [m].
-        stiffness, damping_centre, damping_side: per unit body length: K / l [N/m^2], the
-            centre site's heave damping and each side site's damping [N s/m^2].
+        contact_height: height z_s of the two support sites above the neutral axis [m].
+        lateral_offset: y_s of the sites [m].
+        stiffness, damping, buoyancy_offset: per unit body length, shared equally by the two
+            sites: K / l [N/m^2], C / l [N s/m^2], and the springs' force at the surface
+            (depth 0 of a site), rho g (A - w (d0 + delta)) [N/m].
         drag_lateral, drag_vertical, drag_axial: C_n h, C_n w', C_t P at d0 [m]: the drag
             areas per unit length (the law's gain over 1/2 rho ds).
         support_stiffness, support_damping: the support spread over the keel points (P of
@@ -81,8 +84,8 @@ class VolumeNativeCoefficients:
     contact_height: float
     lateral_offset: float
     stiffness: float
-    damping_centre: float
-    damping_side: float
+    damping: float
+    buoyancy_offset: float
     drag_lateral: float
     drag_vertical: float
     drag_axial: float
@@ -123,20 +126,29 @@ def volume_native_coefficients(params: SnakeParams, water: WaterParams) -> Volum
     sec = hull_section(np.array([d0]), law.hull_radius)
     area, width = float(sec.area[0]), float(sec.width[0])
     rho_g = law.density * law.gravity
-    drop = area / width - d0  # the support sites below the hull centre
-    y_s = math.sqrt(2.0 * area * drop / width)
-    fraction = area / (math.pi * law.hull_radius**2)
-    damping_side = law.roll_damping * fraction / (2.0 * y_s * y_s)
     heave = law.heave_damping * width
+    fraction = area / (math.pi * law.hull_radius**2)
+    roll = law.roll_damping * fraction  # per length, at d0
+    if heave > 0.0:
+        y_s2 = roll / heave  # the pair's roll damping heave y_s^2
+    elif roll == 0.0:
+        y_s2 = 0.0  # no damping: the two sites meet at the hull centre
+    else:
+        raise ValueError(
+            "the native volume water needs WaterParams.heave_damping > 0 to carry "
+            f"roll_damping = {water.roll_damping} (its two vertical dampers give both); "
+            "got heave_damping = 0"
+        )
+    delta = width * y_s2 / area  # sites below the hull centre: K y_s^2 = F delta
     n_keel = 2 * water.n_rings(params.n_modules)
     return VolumeNativeCoefficients(
         drag_sphere_radius=DRAG_CLASS_RADIUS,
         float_depth=d0,
-        contact_height=law.hull_offset - drop,
-        lateral_offset=y_s,
+        contact_height=law.hull_offset - delta,
+        lateral_offset=math.sqrt(y_s2),
         stiffness=rho_g * width,
-        damping_centre=heave - 2.0 * damping_side,
-        damping_side=damping_side,
+        damping=heave,
+        buoyancy_offset=rho_g * (area - width * (d0 + delta)),
         drag_lateral=law.normal_drag_coefficient * float(sec.draft[0]),
         drag_vertical=law.normal_drag_coefficient * float(sec.heave_width[0]),
         drag_axial=law.tangential_drag_coefficient * float(sec.perimeter[0]),

@@ -15,16 +15,15 @@ import mujoco
 import numpy as np
 
 from ..model.geometry import ChainGeometry
+from ..model.hull_native import SITE_TAGS
 from ..model.native import support_groups
-
-SITE_TAGS = ("c", "l", "r")  # the support sites of softsnake_mj.model.hull_native
 
 
 class HullNativeReadout:
     """Per-skin-point forces of a compiled native volume model.
 
     Args:
-        model: the snake with the ``hull{k}_{c,l,r}`` support actuators.
+        model: the snake with the ``hull{k}_{l,r}`` support actuators.
         geometry: its chain (which body carries which skin point).
     """
 

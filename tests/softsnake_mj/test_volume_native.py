@@ -11,6 +11,7 @@ asserted.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import mujoco
@@ -56,7 +57,7 @@ def test_native_model_carries_the_derived_support_and_drag_boxes():
     coef = volume_native_coefficients(PARAMS, WATER)
     options = MjcfOptions(water="native", links_per_module=5, root="tail")  # bodies in order
     xml = build_mjcf(PARAMS, WATER, options)
-    assert "hull0_c" in xml and "support0_" not in xml
+    assert "hull0_l" in xml and "hull0_r" in xml and "support0_" not in xml
     model = compile_model(PARAMS, WATER, options)
     nb = 3 * 5 + 1
     names = [model.body(i).name for i in range(model.nbody)]
@@ -79,12 +80,22 @@ def test_native_model_carries_the_derived_support_and_drag_boxes():
     # The links' own geoms switch the inertia-box model off for them, with zero coefficients.
     geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "hulldrag3")
     assert model.geom_fluid[geom, 0] == 1.0 and np.all(model.geom_fluid[geom, 1:] == 0.0)
-    # The side springs' roll stiffness minus the pendulum term is the buoyancy's rho g A e.
-    area = sec.area[0]
-    roll = 0.5 * coef.stiffness * coef.lateral_offset**2 + (
-        WATER.density * PARAMS.gravity * area * coef.contact_height
-    )
-    assert roll == pytest.approx(WATER.density * PARAMS.gravity * area * WATER.hull_offset)
+    # The pair of springs (K / 2 each at +-y_s) and their forces' pendulum term (F at height
+    # z_s) have the buoyancy's roll stiffness rho g A e, and their dampers (C / 2 each) the
+    # law's heave damping c_v w and roll damping c_r A / (pi R^2), per length.
+    area, width = sec.area[0], sec.width[0]
+    rho_g_a = WATER.density * PARAMS.gravity * area
+    roll = coef.stiffness * coef.lateral_offset**2 + rho_g_a * coef.contact_height
+    assert roll == pytest.approx(rho_g_a * WATER.hull_offset, rel=1e-12)
+    assert coef.damping == pytest.approx(WATER.heave_damping * width, rel=1e-12)
+    roll_damping = WATER.roll_damping * area / (math.pi * WATER.hull_radius**2)
+    assert coef.damping * coef.lateral_offset**2 == pytest.approx(roll_damping, rel=1e-12)
+    # Each actuator's bias: its share of the buoyancy at the float, rho g A l / 2 per site.
+    aid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "hull0_l")
+    depth = coef.float_depth + WATER.hull_offset - coef.contact_height  # the site's, at d0
+    offset, stiffness = model.actuator_biasprm[aid, :2]
+    group = 1.5 * length  # the tail group: links 0 and 1 (l / 2 and l)
+    assert offset - stiffness * depth == pytest.approx(0.5 * rho_g_a * group, rel=1e-9)
 
 
 @pytest.mark.parametrize("direction", [(1, 0, 0), (0, 1, 0), (1, 1, 0), (3, -1, 0), (-2, 5, 0)])
@@ -206,3 +217,14 @@ def test_native_readout_totals_are_mujocos_own():
     total = snake.native_point_forces().sum(axis=0)
     expected = d.qfrc_actuator[0:3] + d.qfrc_fluid[0:3]  # the free joint's: world totals
     np.testing.assert_allclose(total, expected, rtol=1e-10, atol=1e-12)
+
+
+def test_native_support_rejects_roll_damping_without_heave_damping():
+    """The two vertical dampers give the heave and the roll damping together: roll damping
+    alone cannot be built, and the error names the field (without either damping the two
+    sites meet at the hull centre)."""
+    with pytest.raises(ValueError, match="heave_damping"):
+        volume_native_coefficients(PARAMS, dataclasses.replace(WATER, heave_damping=0.0))
+    undamped = volume_native_coefficients(PARAMS, UNDAMPED)
+    assert undamped.lateral_offset == 0.0
+    assert undamped.contact_height == pytest.approx(UNDAMPED.hull_offset, rel=1e-12)
