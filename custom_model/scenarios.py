@@ -24,7 +24,11 @@ class Scenario:
         params, water, gait: the robot, the water and the pressures.
         duration: simulated time [s].
         q0, qd0: initial Q and Q' (6 + 2n values each; empty means zeros), in the coordinates
-            of SPEC section 2: [x, y, z, alpha, beta, gamma, l11, l12, ...] [m, rad].
+            of SPEC section 2: [x, y, z, alpha, beta, gamma, l11, l12, ...] [m, rad]. The
+            swimming studies' q0 is the floating equilibrium of their own params and water:
+            ``dataclasses.replace`` keeps it, so change those through the builders
+            (``gait1(water=WaterParams(model="volume"))``: the volume law floats the snake
+            13 mm lower than the points law's start).
         output_rate: samples per second of the returned trajectory [Hz] (the paper: 30).
         p0: initial actuator pressures P(0) [bar] (2n values), the state of the pressure lag
             when ``params.pressure_time_constant`` > 0 (SPEC 4c); empty: the gait's mean
