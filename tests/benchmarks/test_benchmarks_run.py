@@ -54,3 +54,21 @@ def test_warp_benchmark_c_rollout_runs() -> None:
     wall = bench.time_c(snake, ctrl, 2, 1)
     assert math.isfinite(wall) and wall > 0.0
     assert bench.sample_cost(snake, repeats=2) > 0.0
+
+
+def test_instructions_benchmark_counts_the_native_step(tmp_path) -> None:
+    """benchmarks/instructions.py's pieces on 2 steps of the points' native model: the dumped
+    model and controls replay, the wall-clock calibration is positive, and (where valgrind
+    is installed) callgrind counts instructions inside mj_step (zero if its toggle missed
+    the function, e.g. a renamed symbol)."""
+    import shutil
+
+    bench = _load("instructions")
+    model, state, dt = bench.dump("points", MjcfOptions(water="native"), 2, str(tmp_path))
+    assert dt > 0.0
+    wall = bench.wall_per_step(model, state)
+    assert math.isfinite(wall) and wall > 0.0
+    if shutil.which("valgrind") is None:
+        pytest.skip("valgrind not installed: the count itself is not run")
+    instructions = bench.count(model, state, str(tmp_path))
+    assert instructions > 0
