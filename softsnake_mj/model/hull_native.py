@@ -22,7 +22,7 @@ from custom_model.params import SnakeParams, WaterParams
 from ..options import MjcfOptions
 from ..water.volume_native import FLUID_MASS_FRACTION, VolumeNativeCoefficients
 from .geometry import ChainGeometry
-from .native import support_groups
+from .native import Support, support_groups
 from .xmlfmt import vec
 
 SITE_TAGS = ("l", "r")  # the two support sites of a group, at +y_s and -y_s
@@ -85,7 +85,7 @@ class HullNative:
         inert = ET.SubElement(body, "geom", {"name": f"hulldrag{k}", "class": "drag"})
         inert.set("fluidcoef", "0 0 0 0 0")
 
-    def supports(self) -> list[tuple[str, float, float, float]]:
+    def supports(self) -> list[Support]:
         """(site, force at the surface [N], stiffness [N/m], damping [N s/m]) of each support
         actuator: per group of length l, half of the float's offset, waterplane stiffness
         and heave damping (each per length times l) on each of its two sites."""

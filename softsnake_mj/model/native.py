@@ -93,14 +93,8 @@ class NativeLayout:
 
 
 def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoefficients) -> None:
-    """The support sites and the drag needle of link k (classes ``support`` and ``drag``).
-
-    Under the volume law ``coef`` is a :class:`~softsnake_mj.model.hull_native.HullNative`,
-    which places its own (docs/volume.md, "MuJoCo").
-    """
-    if hasattr(coef, "geoms"):  # the native volume water (softsnake_mj.model.hull_native)
-        coef.geoms(body, k)
-        return
+    """The support sites and the drag needle of link k (classes ``support`` and ``drag``)
+    under the points law (the volume law's ``HullNative`` places its own: ``robot.chain``)."""
     local = layout.skin_local
     for row, _ in layout.support.get(k, ()):
         site = ET.SubElement(body, "site", {"name": f"support{k}_{row}", "class": "support"})
@@ -115,14 +109,13 @@ def native_geoms(body: ET.Element, k: int, layout: NativeLayout, coef: NativeCoe
     drag_geom.set("fluidcoef", vec(blunt, 0, 0, 0, 0))
 
 
-def supports(
-    layout: NativeLayout, coef: NativeCoefficients
-) -> list[tuple[str, float, float, float]]:
+Support = tuple[str, float, float, float]  # site, force at the surface [N], N/m, N s/m
+
+
+def supports(layout: NativeLayout, coef: NativeCoefficients) -> list[Support]:
     """(site name, force at the surface [N], stiffness [N/m], damping [N s/m]) of every support
-    actuator, by body: 0, n k_w and n c_w for the n points a site stands for (the points' law
-    is zero at the surface; the native volume's own: ``HullNative.supports``)."""
-    if hasattr(coef, "supports"):
-        return coef.supports()
+    actuator under the points law, by body: 0 (the law is zero at the surface), n k_w and
+    n c_w for the n points a site stands for (the volume law's: ``HullNative.supports``)."""
     k_w, c_w = coef.support_stiffness, coef.support_damping
     return [
         (f"support{k}_{row}", 0.0, k_w * rows.size, c_w * rows.size)
@@ -131,16 +124,15 @@ def supports(
     ]
 
 
-def support_actuators(
-    root: ET.Element, layout: NativeLayout, coef: NativeCoefficients, surface_z: float
-) -> None:
+def support_actuators(root: ET.Element, sites: list[Support], surface_z: float) -> None:
     """The world's ``surface`` site (the reference of every support's depth, at the surface
-    height ``surface_z`` [m]) and one actuator per support site, appended after the pressure
-    actuators (so the pressures keep ctrl[0 : 2 n], ``softsnake_mj.model.pressure_count``)."""
+    height ``surface_z`` [m]) and one actuator per support site of ``sites``
+    (:func:`supports`, ``HullNative.supports``), appended after the pressure actuators (so
+    the pressures keep ctrl[0 : 2 n], ``softsnake_mj.model.pressure_count``)."""
     world = root.find("worldbody")
     ET.SubElement(world, "site", {"name": "surface", "class": "support"}, pos=vec(0, 0, surface_z))
     act = root.find("actuator")
-    for name, offset, stiffness, damping in supports(layout, coef):
+    for name, offset, stiffness, damping in sites:
         ET.SubElement(
             act,
             "general",

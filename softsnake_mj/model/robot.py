@@ -21,7 +21,7 @@ from ..water.plugin import law_in_plugin
 from .defaults import chain_defaults, coupling_defaults, native_defaults
 from .geometry import ChainGeometry, chain_geometry
 from .hull_native import HullNative
-from .native import NativeLayout, native_geoms, support_actuators
+from .native import NativeLayout, native_geoms, support_actuators, supports
 from .plugin import points_plugin
 from .root import root_node
 from .xmlfmt import num, quat, vec
@@ -162,6 +162,8 @@ def chain(
         body = link_body(parent, k, geo, root_k)
         if native is None:  # the native water's sites show where it acts instead
             skin_sites(body, k, skin_body, skin_local)
+        elif isinstance(native, HullNative):  # the volume law's own sites and inert geom
+            native.geoms(body, k)
         else:
             native_geoms(body, k, layout, native)
         return body
@@ -279,7 +281,8 @@ def robot_tree(
     if options.coupling == "equality":
         coupling_tendons(tendons, params, geo.N, options.actuation)
     if native is not None:
-        support_actuators(root, layout, native, water.surface_z)
+        sites = native.supports() if isinstance(native, HullNative) else supports(layout, native)
+        support_actuators(root, sites, water.surface_z)
     if isinstance(native, HullNative):  # the volume's drag boxes, welded to the links
         native.fluid_bodies(root)
     sensors(root, geo.n)
