@@ -33,13 +33,13 @@ from custom_model.trajectory import Trajectory, output_times
 
 from .. import MjcfOptions, qpos_from_reference, qvel_from_reference
 from ..model.controls import pressure_count
+from ..rollout import BATCHED_WATERS  # the water modes that run inside MuJoCo's own step
 from ..simulate import SnakeModel
 from ..stats import MujocoStats
 from .batch import WarpBatch
 
 ON_ERROR = ("raise", "return")
 WARP_STATS = ("engine", "device", "precision", "nworld", "world")  # metadata["solver"] extras
-BATCHED_WATERS = ("native", "none")  # the water modes that run inside MuJoCo's own step
 
 
 def gait_controls(scenario: Scenario, times: np.ndarray) -> np.ndarray:
