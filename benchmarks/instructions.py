@@ -129,7 +129,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     rows = {}
     with tempfile.TemporaryDirectory() as folder:
-        for name, (law, options) in ROWS.items():
+        for i, (name, (law, options)) in enumerate(ROWS.items(), 1):
+            print(f"[{i}/{len(ROWS)}] {name}: counting under callgrind ...", file=sys.stderr)
             model, state, dt = dump(law, options, args.steps, folder)
             lib = str(plugin.load()) if options.water == "points" else ""  # built at first use
             instr = count(model, state, folder, lib) / args.steps
