@@ -73,8 +73,9 @@ class VolumeNativeCoefficients:
         stiffness, damping, buoyancy_offset: per unit body length, shared equally by the two
             sites: K / l [N/m^2], C / l [N s/m^2], and the springs' force at the surface
             (depth 0 of a site), rho g (A - w (d0 + delta)) [N/m].
-        drag_lateral, drag_vertical, drag_axial: C_n h, C_n w', C_t P at d0 [m]: the drag
-            areas per unit length (the law's gain over 1/2 rho ds).
+        drag_lateral, drag_axial: C_n h, C_t P at d0 [m]: the lateral and axial drag areas
+            per unit length (the law's gain over 1/2 rho ds; the box's heave area follows
+            from them, ``drag_box``).
         support_stiffness, support_damping: the support spread over the keel points (P of
             them), for the step's stability estimate (``derive_timestep``) [N/m, N s/m].
     """
@@ -87,7 +88,6 @@ class VolumeNativeCoefficients:
     damping: float
     buoyancy_offset: float
     drag_lateral: float
-    drag_vertical: float
     drag_axial: float
     support_stiffness: float
     support_damping: float
@@ -150,7 +150,6 @@ def volume_native_coefficients(params: SnakeParams, water: WaterParams) -> Volum
         damping=heave,
         buoyancy_offset=rho_g * (area - width * (d0 + delta)),
         drag_lateral=law.normal_drag_coefficient * float(sec.draft[0]),
-        drag_vertical=law.normal_drag_coefficient * float(sec.heave_width[0]),
         drag_axial=law.tangential_drag_coefficient * float(sec.perimeter[0]),
         support_stiffness=rho_g * width * body_length / n_keel,
         support_damping=heave * body_length / n_keel,
