@@ -77,27 +77,36 @@ def single(sc, options: MjcfOptions) -> dict[str, float]:
     }
 
 
-def batch_native(sc, options: MjcfOptions, threads: int = THREADS) -> float:
+def batch_native(
+    sc,
+    options: MjcfOptions,
+    threads: int = THREADS,
+    *,
+    batch: int = BATCH,
+    seconds: float = SECONDS,
+) -> float:
+    """Aggregate real-time factor of ``batch`` rollouts of ``seconds`` each (gait phases
+    spread over 2 s) in one ``mujoco.rollout`` call on ``threads`` threads."""
     snake = SnakeModel.build(sc, options)
     m = snake.model
     dt = m.opt.timestep
-    n = int(round(SECONDS / dt))
+    n = int(round(seconds / dt))
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     state = np.empty(mujoco.mj_stateSize(m, spec))
     mujoco.mj_getState(m, snake.data, state, spec)
     # Vary the gait phase across the batch so the rollouts differ (the pressures, padded
     # with the native support's control-free actuators: softsnake_mj.model.controls).
-    phases = np.linspace(0.0, 2.0, BATCH)
+    phases = np.linspace(0.0, 2.0, batch)
     controls = np.stack([full_controls(m, snake.controls(np.arange(n) * dt + ph)) for ph in phases])
     datas = [mujoco.MjData(m) for _ in range(threads)]
-    init = np.tile(state, (BATCH, 1))
+    init = np.tile(state, (batch, 1))
     rollout.rollout(m, datas, init[:1], controls[:1, :10])  # warm up the pool
     start = time.perf_counter()
     states, _ = rollout.rollout(m, datas, init, controls)
     wall = time.perf_counter() - start
     if not np.all(np.isfinite(states)):
         raise RuntimeError("a native rollout diverged")
-    return BATCH * SECONDS / wall
+    return batch * seconds / wall
 
 
 def batch_points(sc, options: MjcfOptions) -> float:

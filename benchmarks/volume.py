@@ -50,7 +50,7 @@ from softsnake_mj.simulate import SnakeModel  # noqa: E402
 
 # benchmarks/mujoco.py's rollout timing, imported through the repository root (as a plain
 # "mujoco" from this folder it would shadow the mujoco package, which the path edit above
-# prevents); its batch size and duration are set to this benchmark's where it is called.
+# prevents); called with this benchmark's batch size and duration.
 mujoco_bench = importlib.import_module("benchmarks.mujoco")  # noqa: E402
 
 
@@ -90,9 +90,10 @@ def rtf(variant: str, law: str, duration: float | None) -> float | None:
         ctrl = snake.controls(np.arange(int(round(BATCH_SECONDS / dt))) * dt)
         return BATCH_SECONDS / _timed(lambda: snake.advance(ctrl, 0.0))
     if variant in ("native-1-thread", "native-2-threads"):
-        mujoco_bench.BATCH, mujoco_bench.SECONDS = BATCH, BATCH_SECONDS
         threads = 1 if "1" in variant else THREADS
-        return mujoco_bench.batch_native(short, native, threads=threads)
+        return mujoco_bench.batch_native(
+            short, native, threads=threads, batch=BATCH, seconds=BATCH_SECONDS
+        )
     batch = [short] * BATCH
     rollout(batch[:1], native, threads=1)  # warm up (model compilation, thread pool)
     wall = _timed(lambda: rollout(batch, native, threads=THREADS))
