@@ -6,8 +6,9 @@ MuJoCo water modes (``MjcfOptions.water``) it can be asked for. The command line
 backends or compared water modes is read from here, so a new backend is one row of this table.
 
 Which *law* of water acts is ``WaterParams.model`` of the scenario (the same on every backend,
-checked by ``custom_model``); the MuJoCo water mode only says how MuJoCo runs it ("points": the
-law at every physics step; "native": MuJoCo's built-ins approximating it).
+checked by ``custom_model``); the MuJoCo water (``MjcfOptions.water``) only says how MuJoCo
+executes it ("law": the law itself at every physics step; "native": MuJoCo's built-ins
+approximating it).
 
 Importing this module imports neither backend: each runner imports its simulator on first use,
 so that ``softsnake --help`` stays quick.
@@ -25,9 +26,8 @@ if TYPE_CHECKING:
     from custom_model.trajectory import Trajectory
     from softsnake_mj.options import MjcfOptions
 
-# The MuJoCo water modes the cross-validation compares with the reference ("none", also an
-# MjcfOptions.water value, has no water to compare).
-MJ_WATERS = ("points", "native")
+# The MuJoCo waters the cross-validation compares with the reference (MjcfOptions.water).
+MJ_WATERS = ("law", "native")
 
 
 @dataclass(frozen=True)

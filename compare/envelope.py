@@ -437,7 +437,7 @@ def run_envelope(
 
     Args:
         selected: the cases (:func:`cases`, :func:`select`).
-        waters: MuJoCo water modes ("points", "native").
+        waters: MuJoCo waters ("law", "native").
         options: MuJoCo options per water mode (default: ``MjcfOptions(water=w)``, the
             defaults of the day: the envelope is measured, never tuned).
         log: called with one progress line per run (e.g. ``print``).

@@ -35,7 +35,7 @@ LABELS = {
     "water_fz_rms": "Fz RMS [W]",
     "water_fxy_rms": "Fxy RMS [W]",
 }
-WATER_COLOURS = {"points": "#d2691e", "native": "#2a9d8f"}
+WATER_COLOURS = {"law": "#d2691e", "native": "#2a9d8f"}
 FLOOR = 1e-5  # where a zero error is drawn on the log axes
 
 

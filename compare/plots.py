@@ -144,12 +144,12 @@ def convergence(study: ConvergenceStudy, names=("head_rms", "bend_rms", "speed_e
             n, e = study.series(water, coupling, name)
             if len(n):
                 ls = "-" if coupling == "equality" else ":"
-                mk = "o" if water == "points" else "s"
+                mk = "o" if water == "law" else "s"
                 ax.loglog(n, e, ls=ls, marker=mk, label=f"{water}/{coupling}")
         links = sorted({r.links for r in study.rows})
         if len(links) > 1:
             ref = np.array(links, float)
-            n2, e2 = study.series("points", "equality", name)
+            n2, e2 = study.series("law", "equality", name)
             if len(n2):
                 ax.loglog(
                     ref, e2[0] * (ref / ref[0]) ** -2, color="0.6", lw=0.8, ls="--", label="order 2"

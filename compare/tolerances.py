@@ -161,12 +161,12 @@ TOLERANCES: dict[str, Tolerance] = {
 
 # -- the validation envelope (issue 12, ``compare.envelope``) -----------------------------------
 # Per MuJoCo water mode, the targets every envelope case must meet. They are the issue's "must
-# show" values, fixed before the envelope was run: the default path ("points": the law itself at
+# show" values, fixed before the envelope was run: the default path ("law": the law itself at
 # every step) differs from the reference only by discretisation (chain, step), so it is held to
 # what the paper's gaits need to be told apart; "native" (MuJoCo's built-ins, lumped per link, no
 # free surface) is a model approximation and gets twice the path room.
 ENVELOPE_TARGETS: dict[str, dict[str, Tolerance]] = {
-    "points": {
+    "law": {
         "speed_error": Tolerance(
             0.0,
             0.05,

@@ -1,15 +1,14 @@
-"""Accuracy against speed (issue 12): error against real-time factor for MuJoCo configurations.
+"""Accuracy against speed: error against real-time factor for MuJoCo configurations.
 
-:data:`CONFIGS` lists the configurations tried: the defaults of the day for each water mode,
-the mechanism they replaced ("before": 5 links, spatial tendons, implicitfast, tail root, no
-refined start), 5 and 8 links per module, the step halved, and one default mechanism option
-at a time undone (spatial actuator tendons, the tail root, no refined start, the numpy law
-path), and the ``fast`` / ``accurate`` presets. Each runs the paper's gait 1 and a
-fast gait (omega 2 rad/s) against one reference trajectory per gait; a point's error is the
-speed error of the envelope (:func:`compare.envelope.speed_error`) and the head path RMS, its
-speed MuJoCo's real-time factor (simulated / wall seconds of the stepping, from the trajectory's
-solver metadata: timings are noisy on a shared machine). The chart is
-``compare.envelope_page.tradeoff_figure``.
+:data:`CONFIGS` lists the configurations tried: the defaults for each water, 5 and 8 links per
+module, the step halved, one default mechanism option at a time undone (spatial actuator
+tendons, the tail root, no refined start) and the ``fast`` / ``accurate`` presets (the
+mechanism the defaults replaced is ``benchmarks/mujoco_tradeoff.py``'s). Each runs the
+paper's gait 1 and a fast gait (omega 2 rad/s) against one reference trajectory per gait; a
+point's error is the speed error of the envelope (:func:`compare.envelope.speed_error`) and
+the head path RMS, its speed MuJoCo's real-time factor (simulated / wall seconds of the
+stepping, from the trajectory's solver metadata: timings are noisy on a shared machine). The
+chart is ``compare.envelope_page.tradeoff_figure``.
 """
 
 from __future__ import annotations
@@ -22,7 +21,7 @@ from dataclasses import dataclass
 from custom_model.errors import SimulationError
 from custom_model.scenarios import Scenario
 from softsnake_mj.model import derive_timestep
-from softsnake_mj.options import LEGACY_MECHANISM, MjcfOptions
+from softsnake_mj.options import MjcfOptions
 
 from .envelope import paper_case, speed_error, wave_case
 from .report import compare_backends, run_reference
@@ -52,26 +51,21 @@ def _c(label: str, **fields: object) -> Config:
     return Config(label, tuple(fields.items()))
 
 
-_BEFORE = LEGACY_MECHANISM  # the mechanism the defaults replaced (MjcfOptions.legacy())
-
 CONFIGS: tuple[Config, ...] = (
-    _c("points default", water="points"),
+    _c("law default", water="law"),
     _c("native default", water="native"),
-    _c("points before", water="points", **_BEFORE),
-    _c("native before", water="native", **_BEFORE),
-    _c("points 5 links", water="points", links_per_module=5),
-    _c("points 8 links", water="points", links_per_module=8),
+    _c("law 5 links", water="law", links_per_module=5),
+    _c("law 8 links", water="law", links_per_module=8),
     _c("native 5 links", water="native", links_per_module=5),
-    Config("points half step", (("water", "points"),), half_step=True),
+    Config("law half step", (("water", "law"),), half_step=True),
     Config("native half step", (("water", "native"),), half_step=True),
-    _c("points spatial", water="points", actuation="spatial", integrator="implicitfast"),
-    _c("points tail root", water="points", root="tail"),
-    _c("points start x1", water="points", transient_substeps=1),
-    _c("points numpy law", water="points", law_path="numpy"),
-    Config("fast preset", (("water", "points"),), preset="fast"),
-    Config("accurate preset", (("water", "points"),), preset="accurate"),
+    _c("law spatial", water="law", actuation="spatial", integrator="implicitfast"),
+    _c("law tail root", water="law", root="tail"),
+    _c("law start x1", water="law", transient_substeps=1),
+    Config("fast preset", (("water", "law"),), preset="fast"),
+    Config("accurate preset", (("water", "law"),), preset="accurate"),
 )
-QUICK_CONFIGS = ("points default", "native default")
+QUICK_CONFIGS = ("law default", "native default")
 
 
 def gaits() -> dict[str, Scenario]:

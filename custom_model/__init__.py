@@ -1,10 +1,12 @@
-"""softsnake reference model: the paper's modal-Lagrangian soft snake (numpy/scipy only)."""
+"""softsnake reference model: the paper's modal-Lagrangian soft snake (numpy, scipy, numba)."""
 
 from . import scenarios
+from .errors import SimulationError
 from .gaits import GAIT1, GAIT2, Gait
 from .params import SnakeParams, WaterParams
 from .scenarios import Scenario
-from .simulate import SimulationError, SolverOptions, integrate, simulate
+from .simulate import integrate, simulate
+from .solver import SolverOptions
 from .trajectory import Trajectory
 
 __all__ = [

@@ -112,6 +112,17 @@ class SnakeParams:
 
 
 WATER_MODELS = ("points", "none", "volume")
+# The fields only one law reads (SPEC 1 and 4b); the others (surface, density, the skin grid
+# of the outputs) every law shares. A law's field set away from its default under another law
+# would be ignored: WaterParams rejects it.
+LAW_FIELDS: dict[str, tuple[str, ...]] = {
+    "points": ("drag_coefficient", "point_area", "support_stiffness", "support_damping"),
+    "volume": (
+        "hull_radius", "hull_offset", "normal_drag_coefficient", "tangential_drag_coefficient",
+        "heave_damping", "roll_damping", "slices_per_module",
+    ),  # fmt: skip
+    "none": (),
+}
 
 
 @dataclass(frozen=True)
@@ -130,6 +141,10 @@ class WaterParams:
         model: "points" (the paper's), "none" (no water) or "volume" (SPEC 4b).
         hull_radius: R [m] of the circular hull of every cross-section ("volume" only; the
             fields below too; all chosen, SPEC 4b): 0.02 floats the snake about half submerged.
+
+    The fields of one law (``LAW_FIELDS``: drag_coefficient, point_area, support_stiffness and
+    support_damping of "points"; the hull's of "volume") must keep their defaults under another
+    ``model``, which would not read them: a ValueError names both fields.
         hull_offset: e [m], the hull centre above the neutral axis (gives the roll stiffness).
         normal_drag_coefficient: C_n [-] of lateral and heave drag (a cylinder in cross-flow).
         tangential_drag_coefficient: C_t [-] of the drag along the body (skin friction).
@@ -174,6 +189,17 @@ class WaterParams:
         check_range(o, "slices_per_module", self.slices_per_module, 1, 1000, integer=True)
         if self.model not in WATER_MODELS:
             raise ValueError(f"WaterParams.model must be one of {WATER_MODELS}, got {self.model!r}")
+        for law, names in LAW_FIELDS.items():
+            if law == self.model:
+                continue
+            for name in names:
+                value = getattr(self, name)
+                if value != _WATER_DEFAULTS[name]:
+                    raise ValueError(
+                        f"WaterParams.{name}={value!r} is a field of the {law!r} law, which "
+                        f"WaterParams.model={self.model!r} does not read (keep its default "
+                        f"{_WATER_DEFAULTS[name]!r}, or set model={law!r})"
+                    )
 
     def n_rings(self, n_modules: int) -> int:
         return self.xi_points_per_module * n_modules + 1
@@ -181,6 +207,9 @@ class WaterParams:
     def n_points(self, n_modules: int) -> int:
         """Number of skin points: (10 n + 1) rings of n_sigma points (310 for the paper)."""
         return self.n_rings(n_modules) * self.n_sigma
+
+
+_WATER_DEFAULTS = {f.name: f.default for f in fields(WaterParams)}
 
 
 def to_dict(obj: Any) -> dict[str, Any]:

@@ -21,8 +21,10 @@ __all__ = [
     "json_default",
     "output_times",
     "share_like_open",
+    "speed_window",
     "swimming",
-    "window_start",
+    "value_at",
+    "window_first",
     "window_swim",
 ]
 
@@ -136,7 +138,8 @@ class Trajectory:
         return swimming(self.t, self.com, period, n_periods)
 
     def swimming_speed(self, period: float, n_periods: int = 2) -> float:
-        """Mean horizontal CoM speed over the last ``n_periods`` full periods [m/s] (SPEC 6)."""
+        """Mean horizontal CoM speed over the last ``n_periods`` full periods [m/s] (SPEC 6;
+        the window's ends interpolated where they fall between samples: :func:`swimming`)."""
         return self.swimming(period, n_periods).speed
 
     def swimming_heading(self, period: float, n_periods: int = 2) -> float:
@@ -179,51 +182,87 @@ def output_times(duration: float, rate: float) -> np.ndarray:
     return np.arange(n + 1) / rate
 
 
-def window_start(t: np.ndarray, span: float) -> int:
-    """Index of the sample nearest to ``t[-1] - span``: where the speed window of SPEC 6 starts
-    (shared by ``Trajectory.swimming_speed`` and the sweeps, which measure raw samples).
+INTERPOLATION_POINTS = 4  # samples of the local (cubic) interpolation of the window's ends
+
+
+def speed_window(t: np.ndarray, period: float, n_periods: int = 2) -> tuple[float, float]:
+    """The last ``n_periods`` full gait periods of the samples t (T,) [s] (SPEC 6): (start,
+    end) [s], end the last period boundary k T (k integer, periods counted from t = 0) that the
+    samples reach to within one sample interval (a run of 3 periods ends at 3 T, where its
+    30 Hz grid ends up to a sample short), start = end - n_periods T.
 
     Raises:
-        ValueError: the samples span less than ``span`` [s].
+        ValueError: the period is not finite and positive, or the samples do not cover the
+            window.
     """
-    if t[-1] - t[0] < span - 1e-9:
-        raise ValueError(f"the run has {t[-1] - t[0]:.3f} s of samples, the window {span:.3f} s")
-    return int(np.argmin(np.abs(t - (t[-1] - span))))
+    if not math.isfinite(period) or period <= 0:
+        raise ValueError(f"swimming speed needs a finite positive gait period, got {period}")
+    step = float(t[-1] - t[-2]) if len(t) > 1 else 0.0
+    end = period * math.floor((t[-1] + step) / period + 1e-9)
+    if end > t[-1] + step + 1e-9:  # (rounding) the boundary beyond a sample interval
+        end -= period
+    start = end - n_periods * period
+    if start < t[0] - 1e-9 or len(t) < 2:
+        raise ValueError(
+            f"swimming speed over {n_periods} periods needs {n_periods * period:.2f} s of "
+            f"trajectory ending on a period boundary, this one has {t[-1] - t[0]:.2f} s"
+        )
+    return start, end
+
+
+def window_first(t: np.ndarray, period: float, n_periods: int = 2) -> int:
+    """Index of the first sample the window's measures read (a few before its start: the
+    interpolation's), so that a sweep re-derives only the samples from there."""
+    start, _ = speed_window(t, period, n_periods)
+    i = int(np.searchsorted(t, start - 1e-9))
+    return max(0, i - INTERPOLATION_POINTS // 2)
+
+
+def value_at(t: np.ndarray, values: np.ndarray, time: float) -> np.ndarray:
+    """The samples ``values`` (T, ...) at ``time`` [s]: the cubic through the 4 samples nearest
+    to it (Lagrange; exact on the grid, O(dt^4) between, and at most one interval beyond the
+    last sample), the way the window's ends fall between samples."""
+    j = int(np.searchsorted(t, time))
+    lo = min(max(j - INTERPOLATION_POINTS // 2, 0), max(len(t) - INTERPOLATION_POINTS, 0))
+    idx = np.arange(lo, min(lo + INTERPOLATION_POINTS, len(t)))
+    hit = np.flatnonzero(np.abs(t[idx] - time) <= 1e-12 * max(1.0, abs(time)))
+    if hit.size:
+        return np.array(values[idx[hit[0]]], float)
+    ts = t[idx]
+    out = np.zeros(np.shape(values)[1:])
+    for a, i in enumerate(idx):
+        w = 1.0
+        for b, k in enumerate(idx):
+            if b != a:
+                w *= (time - ts[b]) / (ts[a] - ts[b])
+        out = out + w * values[i]
+    return out
 
 
 @dataclass(frozen=True)
 class Swim:
-    """Swimming over a window of samples: ``speed`` [m/s], the horizontal CoM distance from the
-    window's first to its last sample over their time (SPEC 6), and ``heading`` [rad], the
-    direction of that displacement from world +x."""
+    """Swimming over a window: ``speed`` [m/s], the horizontal CoM distance from the window's
+    start to its end over its duration (SPEC 6), and ``heading`` [rad], the direction of that
+    displacement from world +x."""
 
     speed: float
     heading: float
 
 
-def window_swim(t: np.ndarray, com: np.ndarray) -> Swim:
-    """:class:`Swim` over all the given samples (the first is the window's start): t (W,) [s],
-    com (W, 3) [m]. The one definition of swimming speed and heading (sweeps call it on the
-    samples of their window)."""
-    d = com[-1, :2] - com[0, :2]
-    return Swim(float(np.hypot(*d) / (t[-1] - t[0])), float(math.atan2(d[1], d[0])))
+def window_swim(t0: float, t1: float, com0: np.ndarray, com1: np.ndarray) -> Swim:
+    """:class:`Swim` from the CoM com0 at t0 to com1 at t1 [s, m]: the one definition of
+    swimming speed and heading."""
+    d = np.asarray(com1)[:2] - np.asarray(com0)[:2]
+    return Swim(float(np.hypot(*d) / (t1 - t0)), float(math.atan2(d[1], d[0])))
 
 
 def swimming(t: np.ndarray, com: np.ndarray, period: float, n_periods: int = 2) -> Swim:
-    """:class:`Swim` over the last ``n_periods`` full gait periods of samples t (T,) [s],
-    com (T, 3) [m]; the window starts at :func:`window_start`.
+    """:class:`Swim` over the last ``n_periods`` full gait periods (:func:`speed_window`) of
+    samples t (T,) [s], com (T, 3) [m], its ends interpolated (:func:`value_at`).
 
     Raises:
         ValueError: the period is not finite and positive, or the samples are shorter than
             the window.
     """
-    if not math.isfinite(period) or period <= 0:
-        raise ValueError(f"swimming speed needs a finite positive gait period, got {period}")
-    span = n_periods * period
-    if t[-1] - t[0] < span - 1e-9:
-        raise ValueError(
-            f"swimming speed over {n_periods} periods needs {span:.2f} s of trajectory, "
-            f"this one has {t[-1] - t[0]:.2f} s"
-        )
-    i0 = window_start(t, span)
-    return window_swim(t[i0:], com[i0:])
+    start, end = speed_window(t, period, n_periods)
+    return window_swim(start, end, value_at(t, com, start), value_at(t, com, end))

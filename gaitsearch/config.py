@@ -12,7 +12,6 @@ from compare.backends import BACKEND_NAMES
 from custom_model import scenarios
 from custom_model.params import WATER_MODELS, WaterParams
 from softsnake_mj.options import MjcfOptions
-from softsnake_mj.rollout import BATCHED_WATERS
 
 from .grid import GaitPoint, num
 
@@ -29,7 +28,7 @@ class SweepConfig:
             window; SPEC's gait studies run 3).
         duration: simulated time [s] for every gait (None: ``periods`` periods of each).
         mj_options: the MuJoCo backend's options (default ``MjcfOptions(water="native")``,
-            the water model that runs batched without Python in the step loop).
+            MuJoCo's own approximation of the law: the cheapest step).
         output_rate: samples per second [Hz] the measures are taken from (SPEC: 30).
         law: the water law of every gait on the backend (``WaterParams.model``: "points", the
             paper's, or "volume", SPEC 4b); part of a row's identity except under "points",
@@ -62,8 +61,9 @@ class SweepConfig:
 
     @property
     def batched(self) -> bool:
-        """True where the local executor runs batched ``mujoco.rollout`` calls."""
-        return self.mj_options is not None and self.mj_options.water in BATCHED_WATERS
+        """True where the local executor runs batched ``mujoco.rollout`` calls: every MuJoCo
+        water (the law runs inside MuJoCo's step)."""
+        return self.mj_options is not None
 
     def min_duration(self, point: GaitPoint) -> float:
         """Shortest duration whose output samples span the two-period speed window [s]."""

@@ -1,5 +1,5 @@
 """Evaluating gaits: one at a time on any backend (:func:`evaluate`), or several of one
-duration in one batched ``mujoco.rollout`` call (:func:`evaluate_batch`, MuJoCo "native" water).
+duration in one batched ``mujoco.rollout`` call (:func:`evaluate_batch`, any MuJoCo water).
 
 Both give the same rows: the batch steps exactly as ``softsnake_mj.simulate`` does and measures
 the same samples.
@@ -11,7 +11,7 @@ from collections.abc import Sequence
 
 from compare import backends
 from custom_model import SimulationError, SnakeParams
-from custom_model.trajectory import window_start
+from custom_model.trajectory import window_first
 
 from .config import N_PERIODS, SweepConfig
 from .grid import GaitPoint, check_point
@@ -30,7 +30,7 @@ def evaluate(point: GaitPoint, config: SweepConfig) -> SweepRow:
         traj = backends.run(config.backend, scenario, config.mj_options)
     except SimulationError as exc:
         return SweepRow.of(point, config, None, str(exc))
-    i0 = window_start(traj.t, N_PERIODS * point.period)
+    i0 = window_first(traj.t, point.period, N_PERIODS)
     body = scenario.params.n_modules * scenario.params.rest_length
     results = measure(traj.t[i0:], traj.com[i0:], traj.water_force[i0:], point.period, body)
     return SweepRow.of(point, config, results)
@@ -50,7 +50,7 @@ def evaluate_batch(
     if not points:
         return []
     if not config.batched:
-        raise ValueError("evaluate_batch needs a batched config (MuJoCo native or no water)")
+        raise ValueError("evaluate_batch needs a batched config (the MuJoCo backend)")
     if engine == "warp":
         from softsnake_mj.warp import run_batch
 
@@ -72,11 +72,11 @@ def evaluate_batch(
         if run.error is not None:
             rows.append(SweepRow.of(point, config, None, str(run.error)))
             continue
-        i0 = window_start(run.t, N_PERIODS * point.period)
+        i0 = window_first(run.t, point.period, N_PERIODS)
         samples = run.samples(i0)
         params = run.scenario.params
         body = params.n_modules * params.rest_length
-        force = samples["skin_force"].sum(axis=1)
+        force = samples["slice_force" if "slice_force" in samples else "skin_force"].sum(axis=1)
         results = measure(run.t[i0:], samples["com"], force, point.period, body)
         rows.append(SweepRow.of(point, config, results))
     return rows

@@ -1,11 +1,10 @@
 """Where the gaits of a sweep run (``EXECUTORS``): generators of rows as the gaits finish.
 
-"local": batched ``mujoco.rollout`` calls (one thread per worker, no Python in the step loop)
-for the batched MuJoCo water modes, worker processes otherwise (the reference and the "points"
-water step in Python). "dask": one task per gait on a Dask distributed cluster (a
-``LocalCluster`` of worker processes when no scheduler address is given). "warp": batches of
-worlds on MuJoCo Warp (the batched water modes only; the ``warp`` extra). Every executor gives
-the same rows (warp: float32, within the error stated in docs/warp.md).
+"local": batched ``mujoco.rollout`` calls on MuJoCo (one thread per worker, no Python in the
+step loop, every water), worker processes for the reference. "dask": one task per gait on a
+Dask distributed cluster (a ``LocalCluster`` of worker processes when no scheduler address is
+given). "warp": batches of worlds on MuJoCo Warp (the native water; the ``warp`` extra).
+Every executor gives the same rows (warp: float32, within the error stated in docs/warp.md).
 """
 
 from __future__ import annotations
@@ -61,7 +60,7 @@ def run_warp(points: list[GaitPoint], config: SweepConfig) -> Iterator[SweepRow]
     """Rows of ``points`` in MuJoCo Warp batches of up to WARP_BATCH worlds (any durations)."""
     if not points:
         return
-    if not config.batched:
+    if config.mj_options is None or config.mj_options.water != "native":
         raise ValueError(
             "--executor warp runs MuJoCo's built-in water only: use --backend mujoco --water native"
         )

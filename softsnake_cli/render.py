@@ -44,7 +44,9 @@ def add_parser(sub, name: str, help_text: str) -> None:
     )
     p.add_argument("--size", type=parse_size, default=(640, 480), help="WxH of one view [px]")
     p.add_argument("--fps", type=positive_float, default=30.0, help="frames per second")
-    p.add_argument("--water", choices=MJ_WATERS, default="points", help="MuJoCo backend's water")
+    p.add_argument(
+        "--water", choices=MJ_WATERS, default="law", help="how MuJoCo executes the water law"
+    )
     p.add_argument(
         "--trajectory",
         type=npz_file,

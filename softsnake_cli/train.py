@@ -13,13 +13,15 @@ from pathlib import Path
 
 from .args import check_writable, int_in, positive_float
 
-WATERS = ("points", "native", "volume")
+LAWS = ("points", "volume")  # WaterParams.model
+WATERS = ("law", "native")  # MjcfOptions.water
 
 
 def add_parser(sub, name: str, help_text: str) -> None:
     p = sub.add_parser(name, help=help_text, description=__doc__.splitlines()[0])
     p.add_argument("--task", choices=("swim", "swim_to_target"), default="swim")
-    p.add_argument("--water", choices=WATERS, default="points")
+    p.add_argument("--law", choices=LAWS, default="points", help="the water law")
+    p.add_argument("--water", choices=WATERS, default="law", help="how MuJoCo executes it")
     p.add_argument("--out", required=True, help="run folder (checkpoint, figures, report)")
     p.add_argument("--iterations", type=int_in(1, 100000), default=20)
     p.add_argument("--directions", type=int_in(1, 1000), default=4, help="per iteration")
@@ -48,6 +50,7 @@ def run(args: argparse.Namespace) -> int:
     check_writable(out)
     config = TrainConfig(
         task=args.task,
+        law=args.law,
         water=args.water,
         time_limit=args.time_limit,
         iterations=args.iterations,

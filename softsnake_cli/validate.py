@@ -1,4 +1,4 @@
-"""``softsnake validate``: the validation envelope of issue 12 (``compare.envelope``) on both
+"""``softsnake validate``: the validation envelope (``compare.envelope``) on both
 backends at MuJoCo's default options, and the accuracy-speed chart (``compare.tradeoff``),
 written as OUT/envelope.json, OUT/envelope.html and PNG charts."""
 
@@ -66,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
     points = None
     if not args.no_tradeoff:
         configs = tradeoff.select_configs(tradeoff.QUICK_CONFIGS if args.quick else None)
-        configs = [c for c in configs if dict(c.fields).get("water", "points") in args.water]
+        configs = [c for c in configs if dict(c.fields).get("water", "law") in args.water]
         gaits = ("omega_2",) if args.quick else None
         points = tradeoff.run_tradeoff(configs, gait_names=gaits, log=log)
     paths = envelope_page.write_report(out, env, points)

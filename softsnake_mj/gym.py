@@ -77,7 +77,7 @@ class SoftSnakeEnv(gymnasium.Env):
         task_name: "swim" or "swim_to_target".
         render_mode: None or "rgb_array".
         task_kwargs: the task's arguments (``softsnake_mj.suite.load``), e.g. ``time_limit``
-            [s], ``water`` "points"|"native"|"volume", ``links_per_module``.
+            [s], ``law`` "points"|"volume", ``water`` "law"|"native", ``links_per_module``.
         camera: the camera of ``render()`` (``softsnake_mj.suite.scene.CAMERAS``).
         size: (width, height) of ``render()`` frames [px].
         flat: one flat ``Box`` observation instead of the ``Dict``.

@@ -1,32 +1,36 @@
-"""Options of the MuJoCo approximation of the snake (what the MJCF generator may vary)."""
+"""Options of the MuJoCo approximation of the snake (what the MJCF generator may vary).
+
+Vocabulary, the same in ``MjcfOptions``, ``softsnake_mj.suite.load``, the Gymnasium ids and the
+command line: the **law** is ``WaterParams.model`` ("points", "volume", "none"); the **water** is
+how MuJoCo executes it, ``MjcfOptions.water``: "law" (the law itself inside every physics step)
+or "native" (MuJoCo's own actuators and fluid model approximating it). A combination that would
+be ignored or contradict raises a ValueError naming both fields, here or, where it involves the
+``WaterParams``, where the model is built (:func:`softsnake_mj.water.acting_water`).
+"""
 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 from .water.coefficients import NativeCoefficients
 
 COUPLINGS = ("equality", "free")
-WATER_MODELS = ("points", "native", "none")
+WATERS = ("law", "native")
+WATER_ALIASES = {"points": "law"}  # the name the law water had, still accepted (a warning)
 INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler", "RK4")
-LAW_PATHS = ("numpy", "plugin")
+SPLITTABLE_INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler")  # mj_step1 / mj_step2
 ACTUATIONS = ("spatial", "fixed")
 ROOTS = ("tail", "middle")
 LINKS_RANGE = (2, 32)
 DEFAULT_LINKS = 10
+DEFAULT_TRANSIENT_TIME = 0.25  # s, how long the start is refined when it is
+DEFAULT_COUPLING_STIFFNESS = 1.0
 # The defaults of the fields the coordinate maps need too (softsnake_mj.model.coordinates):
 # one place, so a model built with MjcfOptions() and a pose mapped without options agree.
 DEFAULT_ACTUATION = "fixed"
 DEFAULT_ROOT = "middle"
-# The mechanism MjcfOptions had before issue 12 (MjcfOptions.legacy()).
-LEGACY_MECHANISM = dict(
-    links_per_module=5,
-    actuation="spatial",
-    integrator="implicitfast",
-    root="tail",
-    transient_substeps=1,
-)
 
 
 @dataclass(frozen=True)
@@ -44,29 +48,26 @@ class MjcfOptions:
             uneven mode of a module equally stiff, under "spatial" by stiff neighbour
             tendons; see :func:`softsnake_mj.model.coupling_gains`, also for why not MuJoCo
             equality constraints) or "free" (the actuator tendons only).
-        water: how MuJoCo runs ``WaterParams.model``'s law: "points" (the name is kept: the
-            law itself at every physics step, on the skin points for "points", on the hull
-            slices for "volume"; compiled per ``law_path``), "native" (MuJoCo's own actuators
-            and fluid model approximating the law, see ``docs/mujoco.md``) or "none" (no
-            water, whatever ``WaterParams.model`` says).
+        water: how MuJoCo executes ``WaterParams.model``'s law: "law" (default: the law
+            itself inside every physics step, on the skin points for "points", on the hull
+            slices for "volume", as MuJoCo's compiled passive callback,
+            :mod:`softsnake_mj.law`) or "native" (MuJoCo's own actuators and fluid model
+            approximating the law, see ``docs/mujoco.md``). No water is
+            ``WaterParams(model="none")``; "points", the name "law" had, is accepted with a
+            DeprecationWarning.
         timestep: physics step [s]; None derives it from the stiffest mode and, for the
             skin law, the explicit support damping (:func:`softsnake_mj.model.derive_timestep`).
         integrator: MuJoCo integrator (default "Euler": with fixed actuators the stiff
             actuator damping is joint damping, which Euler treats implicitly, and the water's
             drag stays explicit and cheap). "implicitfast" treats tendon damping implicitly
             too (needed with spatial actuators: explicit, they diverge within milliseconds
-            at eta = 90 N s/m). "RK4" cannot run the "points" water (rejected where the
-            model is stepped: :func:`softsnake_mj.water.check_integrator`).
-        native: the "native" water's MuJoCo coefficients; None derives them from
-            ``WaterParams`` (:func:`softsnake_mj.water.native_coefficients`), otherwise these
-            values are used as given (the hook the cross-validation fits them through).
-            Ignored by the other water models.
-        law_path: how the "points" water's law is evaluated at every step (default "plugin"):
-            "numpy" (the
-            :class:`softsnake_mj.water.skin.SkinKernel` between ``mj_step1`` and ``mj_step2``)
-            or "plugin" (the same law compiled as a MuJoCo passive-force plugin, built at
-            first use: no Python per step, batches with ``mujoco.rollout``; where it cannot be
-            built, a warning and the numpy path). Ignored by the other water models.
+            at eta = 90 N s/m). "RK4" runs the "native" water only: a law step is split
+            where its explicit damping needs it (``softsnake_mj.stepper``), which takes
+            MuJoCo's two halves of a step, and RK4 has none.
+        native: the "native" water's MuJoCo coefficients of the points law; None derives
+            them from ``WaterParams`` (:func:`softsnake_mj.water.native_coefficients`),
+            otherwise these values are used as given (the hook the cross-validation fits
+            them through). Only with ``water="native"`` (and the points law).
         actuation: the actuators' kinematics: "fixed" (default; fixed tendons
             l = sum s_k + r sum theta_k, the
             reference's l = L + r phi exactly, with the actuator damping as joint damping
@@ -76,7 +77,8 @@ class MjcfOptions:
         transient_substeps: physics substeps per step during ``transient_time`` after the
             start (default 16; 1: none): the violent joint rates of a stepped-on gait are where
             the first-order step error builds up (``docs/mujoco.md``, "Momentum").
-        transient_time: how long the start is refined [s].
+        transient_time: how long the start is refined [s] (None: 0.25 s); only with
+            ``transient_substeps`` > 1.
         root: which link carries the free joint: "middle" (default: the middle node; the
             chain branches both ways, which cuts the step's momentum error,
             ``docs/mujoco.md``, "Momentum") or "tail" (link0, the reference's base). The
@@ -87,21 +89,23 @@ class MjcfOptions:
             modules closer to the reference's constant curvature where a stepped-on start
             loads them unevenly, and lowers the explicit stability limit in proportion
             (the derived step follows; ``accurate()`` uses 4, ``docs/mujoco.md``,
-            "Coupling").
+            "Coupling"). None: 1; only with ``coupling="equality"``.
+
+    Raises:
+        ValueError: a field out of its range, or fields that contradict (both named).
     """
 
     links_per_module: int = DEFAULT_LINKS
     coupling: str = "equality"
-    water: str = "points"
+    water: str = "law"
     timestep: float | None = None
     integrator: str = "Euler"
     native: NativeCoefficients | None = None
-    law_path: str = "plugin"
     actuation: str = DEFAULT_ACTUATION
     transient_substeps: int = 16
-    transient_time: float = 0.25
+    transient_time: float | None = None
     root: str = DEFAULT_ROOT
-    coupling_stiffness: float = 1.0
+    coupling_stiffness: float | None = None
 
     @classmethod
     def fast(cls, **overrides: object) -> MjcfOptions:
@@ -126,13 +130,6 @@ class MjcfOptions:
             }
         )
 
-    @classmethod
-    def legacy(cls, **overrides: object) -> MjcfOptions:
-        """The defaults before issue 12 (5 links, spatial actuator tendons, implicitfast, the
-        root at the tail, no refined start): kept so that comparisons with earlier results
-        name them once (``docs/validation.md``, "Choosing the defaults")."""
-        return cls(**{**LEGACY_MECHANISM, **overrides})
-
     def __post_init__(self) -> None:
         lo, hi = LINKS_RANGE
         n = self.links_per_module
@@ -144,8 +141,21 @@ class MjcfOptions:
             raise ValueError(
                 f"MjcfOptions.coupling must be one of {COUPLINGS}, got {self.coupling!r}"
             )
-        if self.water not in WATER_MODELS:
-            raise ValueError(f"MjcfOptions.water must be one of {WATER_MODELS}, got {self.water!r}")
+        if self.water in WATER_ALIASES:
+            warnings.warn(
+                f"MjcfOptions(water={self.water!r}) is now water={WATER_ALIASES[self.water]!r} "
+                "(the law itself comes from WaterParams.model)",
+                DeprecationWarning,
+                stacklevel=3,
+            )
+            object.__setattr__(self, "water", WATER_ALIASES[self.water])
+        if self.water == "none":
+            raise ValueError(
+                "MjcfOptions.water='none' is gone: no water is WaterParams(model='none'); "
+                f"MjcfOptions.water is one of {WATERS}"
+            )
+        if self.water not in WATERS:
+            raise ValueError(f"MjcfOptions.water must be one of {WATERS}, got {self.water!r}")
         if self.timestep is not None:
             dt = self.timestep
             ok = isinstance(dt, (int, float)) and not isinstance(dt, bool) and math.isfinite(dt)
@@ -156,10 +166,6 @@ class MjcfOptions:
         if self.integrator not in INTEGRATORS:
             raise ValueError(
                 f"MjcfOptions.integrator must be one of {INTEGRATORS}, got {self.integrator!r}"
-            )
-        if self.law_path not in LAW_PATHS:
-            raise ValueError(
-                f"MjcfOptions.law_path must be one of {LAW_PATHS}, got {self.law_path!r}"
             )
         if self.actuation not in ACTUATIONS:
             raise ValueError(
@@ -173,14 +179,54 @@ class MjcfOptions:
                 f"MjcfOptions.transient_substeps must be an integer in [1, 64], got {sub!r}"
             )
         tt = self.transient_time
-        if isinstance(tt, bool) or not isinstance(tt, (int, float)) or not 0.0 <= tt <= 10.0:
-            raise ValueError(f"MjcfOptions.transient_time must be in [0, 10] s, got {tt!r}")
+        if tt is not None:
+            if isinstance(tt, bool) or not isinstance(tt, (int, float)) or not 0.0 <= tt <= 10.0:
+                raise ValueError(
+                    f"MjcfOptions.transient_time must be None or in [0, 10] s, got {tt!r}"
+                )
+            if sub == 1:
+                raise ValueError(
+                    f"MjcfOptions.transient_time={tt!r} has no effect with "
+                    "MjcfOptions.transient_substeps=1 (no refined start)"
+                )
         cs = self.coupling_stiffness
-        ok = isinstance(cs, (int, float)) and not isinstance(cs, bool) and math.isfinite(cs)
-        if not ok or not 0.0 < cs <= 100.0:
-            raise ValueError(f"MjcfOptions.coupling_stiffness must be in (0, 100], got {cs!r}")
-        if self.native is not None and not isinstance(self.native, NativeCoefficients):
+        if cs is not None:
+            ok = isinstance(cs, (int, float)) and not isinstance(cs, bool) and math.isfinite(cs)
+            if not ok or not 0.0 < cs <= 100.0:
+                raise ValueError(
+                    f"MjcfOptions.coupling_stiffness must be None or in (0, 100], got {cs!r}"
+                )
+            if self.coupling != "equality":
+                raise ValueError(
+                    f"MjcfOptions.coupling_stiffness={cs!r} has no effect with "
+                    f"MjcfOptions.coupling={self.coupling!r} (no coupling to stiffen)"
+                )
+        if self.native is not None:
+            if not isinstance(self.native, NativeCoefficients):
+                raise ValueError(
+                    "MjcfOptions.native must be None or a NativeCoefficients, "
+                    f"got {type(self.native).__name__}"
+                )
+            if self.water != "native":
+                raise ValueError(
+                    "MjcfOptions.native (coefficients) has no effect with "
+                    f"MjcfOptions.water={self.water!r}; it sets the 'native' water's"
+                )
+        if self.water == "law" and self.integrator not in SPLITTABLE_INTEGRATORS:
             raise ValueError(
-                "MjcfOptions.native must be None or a NativeCoefficients, "
-                f"got {type(self.native).__name__}"
+                f"MjcfOptions.integrator={self.integrator!r} cannot run "
+                f"MjcfOptions.water='law' (a law step is split where its explicit damping "
+                f"needs it, which takes MuJoCo's two halves of a step); choose one of "
+                f"{SPLITTABLE_INTEGRATORS}, or water='native'"
             )
+
+    @property
+    def refine_time(self) -> float:
+        """How long the start is refined [s] (``transient_time``, or its default)."""
+        return DEFAULT_TRANSIENT_TIME if self.transient_time is None else self.transient_time
+
+    @property
+    def coupling_scale(self) -> float:
+        """The coupling's stiffness multiplier (``coupling_stiffness``, or 1)."""
+        cs = self.coupling_stiffness
+        return DEFAULT_COUPLING_STIFFNESS if cs is None else float(cs)

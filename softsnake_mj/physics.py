@@ -1,17 +1,15 @@
-"""The snake as a dm_control ``Physics``: water forces at every physics substep.
+"""The snake as a dm_control ``Physics``, stepped by the one stepper of every path.
 
-"points" water needs Python in every MuJoCo step (the reference's law on the skin points, see
-``softsnake_mj.water``). dm_control's legacy step keeps the state "step-1 current" (positions
-and velocities of mjData in sync with qpos/qvel after every step); this class keeps that
-invariant and puts the water between the two halves of each substep:
+The law acts inside MuJoCo's step (the compiled passive callback, ``softsnake_mj.law``).
+dm_control's legacy step keeps the state "step-1 current" (positions and velocities of mjData
+in sync with qpos/qvel after every step); this class keeps that invariant and completes each
+step with :meth:`softsnake_mj.stepper.Stepper.physics_step`:
 
-    (state step-1 current)  kernel.step_forces -> mj_step2 -> mj_step1   (x nstep)
+    (state step-1 current)  mj_step2 (or its split, or the refined start's substeps) -> mj_step1
 
-(mj_step2 split into substeps where a splash needs it: ``water.step.finish_points_step``)
-
-which, from a state after ``mj_forward``, is exactly ``SnakeModel.advance`` (mj_step1 ->
-step_forces -> mj_step2 per step) shifted by a half step, so both produce the same numbers.
-"native" and "none" water run dm_control's own step (plain ``mj_step``).
+which, from a state after ``mj_forward``, is exactly ``SnakeModel.run_steps`` (mj_step1 ->
+mj_step2 per step) shifted by a half step, so both produce the same numbers; the start of an
+episode is refined as ``MjcfOptions.transient_substeps`` asks, the command held.
 """
 
 from __future__ import annotations
@@ -29,15 +27,15 @@ from dm_control.rl.control import PhysicsError  # noqa: E402
 
 from custom_model.params import SnakeParams, WaterParams  # noqa: E402
 
+from .law.readout import LawReadout  # noqa: E402
+from .law.tables import U_STATUS  # noqa: E402
 from .model import chain_geometry, prepare  # noqa: E402
 from .model.controls import pressure_count  # noqa: E402
 from .model.root import joint_addresses  # noqa: E402
 from .options import MjcfOptions  # noqa: E402
+from .stepper import Stepper  # noqa: E402
 from .suite.scene import scene_xml  # noqa: E402
-from .water.mode import acting_water, check_integrator  # noqa: E402
-from .water.skin import SkinKernel  # noqa: E402
-from .water.step import finish_plugin_step, finish_points_step  # noqa: E402
-from .water.volume import HullKernel  # noqa: E402
+from .water.mode import acting_water  # noqa: E402
 
 
 @dataclass(frozen=True)
@@ -50,19 +48,21 @@ class SnakeConfig:
 
     @property
     def water_mode(self) -> str:
-        """The water that acts: "points", "native" or "none" (``acting_water``)."""
+        """The water that acts: "law", "native" or "none" (``acting_water``)."""
         return acting_water(self.water, self.options)
 
 
 class SnakePhysics(dm_mujoco.Physics):
-    """dm_control physics of the snake with the "points" water applied every substep.
+    """dm_control physics of the snake, stepped by its :class:`~softsnake_mj.stepper.Stepper`.
 
     Build it with :meth:`build`; ``copy()`` keeps the configuration (pickling does not).
     """
 
     _config: SnakeConfig | None = None
     _n_pressures: int | None = None  # 2n, set by configure
-    _kernel: SkinKernel | HullKernel | None = None
+    _readout: LawReadout | None = None
+    _stepper: Stepper | None = None
+    _nb: int = 0
 
     @classmethod
     def build(
@@ -77,26 +77,25 @@ class SnakePhysics(dm_mujoco.Physics):
         config = SnakeConfig(
             params or SnakeParams(), water or WaterParams(), options or MjcfOptions()
         )
-        check_integrator(config.water_mode, config.options)
+        config.water_mode  # noqa: B018  (raises for options that contradict the water)
         xml = scene_xml(config.params, config.water, config.options, target=target)
         physics = cls.from_xml_string(xml)
         physics.configure(config)
         return physics
 
     def configure(self, config: SnakeConfig) -> None:
-        """Attach the configuration and build the skin kernel for the current model."""
+        """Attach the configuration, its stepper and the skin readout for the current model."""
         self._config = config
         model = self.model.ptr
-        # As compile_model: no added mass, and divergence raises (PhysicsError), not a reset.
+        # As compile_model: the law's tables resolved, no added mass, and divergence raises
+        # (PhysicsError), not a reset.
         prepare(model)
         self._n_pressures = pressure_count(model)  # ctrl[0 : 2n]; read at every control step
-        geo = chain_geometry(config.params, config.water, config.options.links_per_module)
-        if config.water.model == "volume":  # the slice law (softsnake_mj.water.volume)
-            self._kernel = HullKernel(
-                model, geo, config.params, config.water, config.options.actuation
-            )
-        else:
-            self._kernel = SkinKernel(model, geo, config.water)
+        o = config.options
+        geo = chain_geometry(config.params, config.water, o.links_per_module)
+        self._nb = geo.nb
+        self._readout = LawReadout(model, config.params, config.water, geo, o.actuation)
+        self._stepper = Stepper(model, o, config.water_mode)
 
     @property
     def config(self) -> SnakeConfig:
@@ -105,10 +104,16 @@ class SnakePhysics(dm_mujoco.Physics):
         return self._config
 
     @property
-    def kernel(self) -> SkinKernel:
-        """The skin-point kernel (positions, velocities, water forces of the 310 points)."""
+    def readout(self) -> LawReadout:
+        """The skin points (positions, velocities, the law's forces on them) at a state."""
         self.config  # noqa: B018  (raises if unconfigured)
-        return self._kernel
+        return self._readout
+
+    @property
+    def stepper(self) -> Stepper:
+        """How every physics step is taken (the refined start, the split)."""
+        self.config  # noqa: B018  (raises if unconfigured)
+        return self._stepper
 
     def copy(self, share_model: bool = False) -> SnakePhysics:
         new = super().copy(share_model=share_model)
@@ -117,20 +122,21 @@ class SnakePhysics(dm_mujoco.Physics):
         return new
 
     def step(self, nstep: int = 1) -> None:
-        """Advance ``nstep`` physics steps; "points" water evaluated before each one."""
-        if self._config is None or self._config.water_mode != "points":
+        """Advance ``nstep`` physics steps (:meth:`Stepper.physics_step`)."""
+        if self._stepper is None:
             super().step(nstep)
             return
-        m, d = self.model.ptr, self.data.ptr
-        kernel = self._kernel
-        in_plugin = m.nplugin > 0  # the compiled law, evaluated by mj_step1 itself
+        stepper, d = self._stepper, self.data.ptr
+        stepper.require_callback()
+        if self.model.ptr.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+            with self.check_invalid_state():  # no halves to split (native water only)
+                super().step(nstep)
+            return
         with self.check_invalid_state():
             for _ in range(nstep):
-                if in_plugin:
-                    finish_plugin_step(m, d)
-                else:
-                    finish_points_step(m, d, kernel, kernel.step_forces(d))
-                mujoco.mj_step1(m, d)
+                stepper.physics_step(d)
+            if stepper.law and d.userdata[U_STATUS] != 0:  # the law stopped
+                raise PhysicsError(stepper.law_error(d))
             if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
                 raise PhysicsError(f"non-finite state at t = {d.time:.4f} s (the state diverged)")
 
@@ -147,7 +153,8 @@ class SnakePhysics(dm_mujoco.Physics):
         """Head position (tip of the last module) [m] and its orientation (3, 3) (columns: the
         slice axes x toward actuator 1, y the bending axis, z the neutral axis forward)."""
         # the last link, whose frame is the tip frame (by name: root "middle" renumbers bodies)
-        head = self.model.ptr.body(f"link{self.kernel.nb - 1}").id
+        self.config  # noqa: B018  (raises if unconfigured)
+        head = self.model.ptr.body(f"link{self._nb - 1}").id
         return self.data.xpos[head].copy(), self.data.xmat[head].reshape(3, 3).copy()
 
     def joint_positions(self) -> np.ndarray:
@@ -160,7 +167,8 @@ class SnakePhysics(dm_mujoco.Physics):
         return self.data.qvel[self._joint_qpos() - 1].copy()
 
     def _joint_qpos(self) -> np.ndarray:
-        n_joints = self.kernel.nb - 1
+        self.config  # noqa: B018  (raises if unconfigured)
+        n_joints = self._nb - 1
         slide, hinge = joint_addresses(n_joints, self.config.options.root)
         return np.stack([slide, hinge], axis=1).reshape(-1)
 
@@ -184,6 +192,5 @@ class SnakePhysics(dm_mujoco.Physics):
 
     def skin(self) -> tuple[np.ndarray, np.ndarray]:
         """Skin points (P, 3) [m] and their submerged mask (P,) at the current state."""
-        pts, _ = self.kernel.points(self.data.ptr)
-        pts = pts.reshape(-1, 3)
+        _, pts, _ = self.readout.rings(self.data.ptr)
         return pts, pts[:, 2] < self.config.water.surface_z

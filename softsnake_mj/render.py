@@ -74,10 +74,10 @@ def _label(traj: Trajectory) -> str:
     if traj.backend == "reference":
         return "reference model" if law == "points" else f"reference model ({law} law)"
     water = meta.get("solver", {}).get("water")
-    if law != "points":  # MjcfOptions.water "points" runs the law itself at every step
-        mode = {"points": "every step"}.get(water, water)
+    mode = {"law": "every step"}.get(water, water)  # MjcfOptions.water "law": the law itself
+    if law != "points":
         return f"MuJoCo ({law} law, {mode})" if mode else f"MuJoCo ({law} law)"
-    return f"MuJoCo ({water} water)" if water else "MuJoCo"
+    return f"MuJoCo ({mode})" if mode else "MuJoCo"
 
 
 def hull_overlay(traj: Trajectory, i: int, water) -> HullOverlay | None:

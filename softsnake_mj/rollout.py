@@ -9,11 +9,13 @@ points, water forces, ...) from the stored states at the output times, so the nu
 of ``simulate`` bit for bit. Scenarios with equal params and water share one compiled model
 (``SnakeModel.sibling``): a batch of gaits or starts compiles once.
 
-Only the water modes that run inside MuJoCo's own step can be batched: "native" (MuJoCo's
-built-ins), "none", and "points" with ``MjcfOptions(law_path="plugin")`` (the law compiled as a
-MuJoCo plugin, :mod:`softsnake_mj.water.plugin`); the numpy path of "points" evaluates the law
-in Python at every step. The start's transient refinement (``MjcfOptions.transient_substeps``)
-runs as a first rollout at the fine step, continued by a second at the model's step.
+Every water runs inside MuJoCo's own step: the law as MuJoCo's compiled passive callback
+(:mod:`softsnake_mj.law`), "native" as MuJoCo's built-ins. The start's refinement follows the
+stepper's plan (:meth:`softsnake_mj.stepper.Stepper.plan`): a first rollout at the fine step,
+continued by a second at the model's step. A batch cannot split a law step (no Python between
+MuJoCo's halves of a step): there the kernel scales the points law's support damping to the
+limit instead, which the derived step never reaches while the snake floats (a splash can: the
+drop then differs from ``simulate`` over the splash; ``softsnake_mj.stepper``).
 """
 
 from __future__ import annotations
@@ -30,11 +32,12 @@ from custom_model.errors import SimulationError
 from custom_model.scenarios import Scenario
 from custom_model.trajectory import output_times
 
+from .law.tables import U_STATUS
 from .model.controls import full_controls, pressure_count
 from .options import MjcfOptions
-from .simulate import MAX_SPEED, SnakeModel
+from .simulate import SnakeModel
+from .stepper import MAX_SPEED
 
-BATCHED_WATERS = ("native", "none")  # MjcfOptions.water values that run without Python per step
 _SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
@@ -91,13 +94,7 @@ class RolloutRun:
         return {k: np.array([s[k] for s in out]) for k in out[0]}
 
 
-def _check(scenarios: Sequence[Scenario], options: MjcfOptions, threads: int) -> None:
-    plugin = options.water == "points" and options.law_path == "plugin"
-    if options.water not in BATCHED_WATERS and not plugin:
-        raise ValueError(
-            f"rollout: options.water must be one of {BATCHED_WATERS}, or 'points' with "
-            f"law_path='plugin' (batched without Python per step), got {options.water!r}"
-        )
+def _check(scenarios: Sequence[Scenario], threads: int) -> None:
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise ValueError(f"rollout: threads must be an integer >= 1, got {threads!r}")
     if len({s.duration for s in scenarios}) > 1:
@@ -121,8 +118,10 @@ def _build(scenarios: Sequence[Scenario], options: MjcfOptions) -> list[SnakeMod
     return out
 
 
-def _divergence(states: np.ndarray, model: mujoco.MjModel) -> SimulationError | None:
-    """The first step whose state is non-finite or moves faster than MAX_SPEED, as an error."""
+def _divergence(states: np.ndarray, snake: SnakeModel) -> SimulationError | None:
+    """The first step whose state is non-finite or moves faster than MAX_SPEED, as an error
+    (the law's own message where it stopped the step: its status at that step's start)."""
+    model = snake.model
     qvel0 = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_TIME) + mujoco.mj_stateSize(
         model, mujoco.mjtState.mjSTATE_QPOS
     )
@@ -130,8 +129,15 @@ def _divergence(states: np.ndarray, model: mujoco.MjModel) -> SimulationError | 
     bad |= np.abs(states[:, qvel0 : qvel0 + model.nv]).max(axis=1) > MAX_SPEED
     if not bad.any():
         return None
-    t_bad = (int(np.argmax(bad)) + 1) * model.opt.timestep
-    return SimulationError("the state diverged (native rollout)", t_bad)
+    first = int(np.argmax(bad))
+    t_bad = (first + 1) * model.opt.timestep
+    if snake.stepper.law and first > 0:  # redo the law at the last good state: why it stopped
+        data = mujoco.MjData(model)
+        mujoco.mj_setState(model, data, states[first - 1], _SPEC)
+        mujoco.mj_forward(model, data)
+        if data.userdata[U_STATUS] != 0:
+            return SimulationError(snake.stepper.law_error(data), t_bad)
+    return SimulationError("the state diverged (rollout)", t_bad)
 
 
 def _batched(
@@ -142,28 +148,29 @@ def _batched(
     n_steps: int,
 ) -> np.ndarray:
     """States after every step (B, n_steps, n_state) under the pressures ``ctrl`` (B, n_steps,
-    2 n), as ``SnakeModel.run_steps`` steps: the
-    transient's steps as n substeps of dt / n (pressures at the substeps' times, every n-th
-    state kept), then the rest at dt."""
+    2 n), in the stepper's phases (``Stepper.plan``): a refined phase's steps as n substeps of
+    dt / n (pressures at the substeps' own times, every n-th state kept), then the rest."""
     models = [s.model for s in snakes]
+    stepper = snakes[0].stepper
     dt = models[0].opt.timestep
-    n_fine = min(snakes[0].transient_steps(), n_steps)
-    if not n_fine:
-        return mj_rollout.rollout(models, datas, init, full_controls(models[0], ctrl))[0]
-    n = snakes[0].options.transient_substeps
-    fine_ctrl = np.stack(
-        [full_controls(s.model, s.controls(s.substep_times(0, n_fine))) for s in snakes]
-    )
-    fine_models = [copy.copy(m) for m in models]
-    for m in fine_models:
-        m.opt.timestep = dt / n
-    fine, _ = mj_rollout.rollout(fine_models, datas, init, fine_ctrl)
     states = np.empty((len(snakes), n_steps, init.shape[1]))
-    states[:, :n_fine] = fine[:, n - 1 :: n]
-    if n_steps > n_fine:
-        rest_ctrl = full_controls(models[0], ctrl[:, n_fine:])
-        rest, _ = mj_rollout.rollout(models, datas, states[:, n_fine - 1], rest_ctrl)
-        states[:, n_fine:] = rest
+    done, start = 0, init
+    for phase in stepper.plan(n_steps):
+        n, k = phase.substeps, phase.steps
+        if n == 1:
+            phase_ctrl = full_controls(models[0], ctrl[:, done : done + k])
+            out, _ = mj_rollout.rollout(models, datas, start, phase_ctrl)
+            states[:, done : done + k] = out
+        else:
+            times = stepper.substep_times(done, k)
+            phase_ctrl = np.stack([full_controls(s.model, s.controls(times)) for s in snakes])
+            fine_models = [copy.copy(m) for m in models]
+            for m in fine_models:
+                m.opt.timestep = dt / n
+            out, _ = mj_rollout.rollout(fine_models, datas, start, phase_ctrl)
+            states[:, done : done + k] = out[:, n - 1 :: n]
+        done += k
+        start = states[:, done - 1]
     return states
 
 
@@ -178,8 +185,7 @@ def rollout(
 
     Args:
         scenarios: the runs; they must share the duration (and then the step count).
-        options: MuJoCo options of every run (default ``MjcfOptions(water="native")``); the
-            water must be one of ``BATCHED_WATERS``.
+        options: MuJoCo options of every run (default ``MjcfOptions()``).
         threads: rollout threads (at most one per scenario is used).
         output_rate: samples per second [Hz] (default: each scenario's ``output_rate``).
 
@@ -187,16 +193,12 @@ def rollout(
         One :class:`RolloutRun` per scenario, in order; a diverged run carries its error
         instead of raising, so one bad gait does not lose the others.
     """
-    options = options or MjcfOptions(water="native")
+    options = options or MjcfOptions()
     if not scenarios:
         return []
-    _check(scenarios, options, threads)
+    _check(scenarios, threads)
     snakes = _build(scenarios, options)
-    if any(s.water == "points" and not s.in_plugin for s in snakes):
-        raise ValueError(
-            "rollout: the points-water plugin is unavailable here (see the warning); run "
-            "softsnake_mj.simulate instead"
-        )
+    snakes[0].stepper.require_callback()
     times = [output_times(s.duration, output_rate or s.output_rate) for s in scenarios]
     m0 = snakes[0].model
     dt = m0.opt.timestep
@@ -211,4 +213,4 @@ def rollout(
     datas = [mujoco.MjData(m0) for _ in range(max(1, min(threads, len(snakes))))]
     states = _batched(snakes, datas, init, ctrl, n_steps)
     runs = zip(scenarios, times, snakes, states, ctrl, strict=True)
-    return [RolloutRun(sc, t, _divergence(x, m0), x, u, snake) for sc, t, snake, x, u in runs]
+    return [RolloutRun(sc, t, _divergence(x, snake), x, u, snake) for sc, t, snake, x, u in runs]

@@ -10,69 +10,62 @@ import mujoco
 import numpy as np
 
 from custom_model.conventions import actuator_lengths, bend_extension, wave_pressures
-from custom_model.errors import SimulationError
 from custom_model.progress import SimulationProgress
 from custom_model.scenarios import Scenario
 from custom_model.stats import realtime_factor
 from custom_model.trajectory import SLICE_FIELDS, Trajectory, output_times
 
+from .law.readout import LawReadout
 from .model import chain_geometry, compile_model, qpos_from_reference, qvel_from_reference
 from .model.coordinates import module_shape
 from .options import MjcfOptions
 from .stats import MujocoStats
-from .water.mode import acting_water, check_integrator
+from .stepper import MAX_SPEED, Stepper
+from .water.mode import acting_water
 from .water.readout import NativeReadout
-from .water.skin import SkinKernel
-from .water.step import finish_points_step, plugin_points_step
-from .water.volume import HullKernel
 from .water.volume_readout import HullNativeReadout
 
-MAX_SPEED = 100.0  # m/s or rad/s: any generalised velocity beyond this is divergence
-_BAD = (
-    mujoco.mjtWarning.mjWARN_BADQACC,
-    mujoco.mjtWarning.mjWARN_BADQVEL,
-    mujoco.mjtWarning.mjWARN_BADQPOS,
-)
+__all__ = ["MAX_SPEED", "SnakeModel", "simulate"]
 
 
 @dataclass
 class SnakeModel:
-    """A compiled snake for one scenario: model, data, skin kernel and its acting water."""
+    """A compiled snake for one scenario: model, data, its stepper and its readout."""
 
     scenario: Scenario
     options: MjcfOptions
     model: mujoco.MjModel
     data: mujoco.MjData
-    kernel: SkinKernel | HullKernel  # HullKernel under WaterParams.model "volume"
-    water: str  # "points", "native" or "none" (what actually acts: acting_water)
-    readout: NativeReadout | HullNativeReadout | None = None
+    stepper: Stepper
+    readout: LawReadout  # the skin points and the law's forces at a sample
+    water: str  # "law", "native" or "none" (what actually acts: acting_water)
+    native: NativeReadout | HullNativeReadout | None = None  # what the native water applied
 
     @classmethod
     def build(cls, scenario: Scenario, options: MjcfOptions | None = None) -> SnakeModel:
         """Compile the scenario's snake (:func:`softsnake_mj.model.compile_model`) at q0.
 
         Raises:
-            ValueError: a water law MuJoCo cannot run, or an integrator the "points" water
-                cannot (``MjcfOptions.integrator``).
+            ValueError: a water law MuJoCo cannot run, or options that contradict the water.
         """
         options = options or MjcfOptions()
-        water = acting_water(scenario.water, options)
-        check_integrator(water, options)
-        model = compile_model(scenario.params, scenario.water, options)
+        s = scenario
+        water = acting_water(s.water, options)
+        model = compile_model(s.params, s.water, options)
         data = mujoco.MjData(model)
-        geo = chain_geometry(scenario.params, scenario.water, options.links_per_module)
-        if scenario.water.model == "volume":  # the slice law (SPEC 4b, docs/volume.md)
-            kernel = HullKernel(model, geo, scenario.params, scenario.water, options.actuation)
-            readout = HullNativeReadout(model, geo) if water == "native" else None
-        else:
-            kernel = SkinKernel(model, geo, scenario.water)
-            readout = NativeReadout(model, geo) if water == "native" else None
-        self = cls(scenario, options, model, data, kernel, water, readout)
+        geo = chain_geometry(s.params, s.water, options.links_per_module)
+        readout = LawReadout(model, s.params, s.water, geo, options.actuation)
+        native = None
+        if water == "native":
+            volume = s.water.model == "volume"
+            native = HullNativeReadout(model, geo) if volume else NativeReadout(model, geo)
+        stepper = Stepper(model, options, water)
+        self = cls(scenario, options, model, data, stepper, readout, water, native)
         self.reset()
         return self
 
     def sibling(self, scenario: Scenario) -> SnakeModel:
-        """A snake for ``scenario`` that shares this one's compiled model, kernel and readout
+        """A snake for ``scenario`` that shares this one's compiled model, stepper and readout
         (with its own mjData at the scenario's q0): for batches of scenarios that differ only
         in their start and gait. Compiling costs about as much as a few seconds of stepping.
 
@@ -111,23 +104,16 @@ class SnakeModel:
 
     def check(self, t: float) -> None:
         """Raise SimulationError naming the simulated time t [s] if the state diverged."""
-        d = self.data
-        for w in _BAD:
-            if d.warning[w].number:
-                raise SimulationError(f"MuJoCo warning {w.name} (the state diverged)", t)
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-            raise SimulationError("non-finite state (the state diverged)", t)
-        if np.abs(d.qvel).max() > MAX_SPEED:
-            raise SimulationError(f"a velocity exceeds {MAX_SPEED:g} (the state diverged)", t)
+        self.stepper.check(self.data, t)
 
     def sample(self) -> dict[str, np.ndarray]:
         """Every per-sample output at the current state (recomputes derived quantities).
 
         After ``mj_step`` the state has advanced past mjData's derived arrays: the skin and
         slice outputs need only the link poses, the subtree centre of mass and the links'
-        velocities, so the points and volume laws recompute just those (mj_kinematics,
-        mj_comPos, mj_comVel, not all of ``mj_fwdPosition`` + ``mj_fwdVelocity``); the native
-        readout reads the support actuators' forces and needs the whole ``mj_forward``.
+        velocities, so the laws' readout recomputes just those (mj_kinematics, mj_comPos,
+        mj_comVel, not all of ``mj_fwdPosition`` + ``mj_fwdVelocity``); the native readout
+        reads the support actuators' forces and needs the whole ``mj_forward``.
         """
         m, d, s = self.model, self.data, self.scenario
         if self.water == "native":
@@ -136,12 +122,13 @@ class SnakeModel:
             mujoco.mj_kinematics(m, d)
             mujoco.mj_comPos(m, d)
             mujoco.mj_comVel(m, d)
-        centres, x, v, force, sub = self.kernel.sample_points(d, law=self.readout is None)
-        if self.readout is not None:
-            force = self.readout.forces(m, d)
+        centres, x, v = self.readout.rings(d)
+        if self.native is not None:
+            force, sub = self.native.forces(m, d), x[:, 2] < s.water.surface_z
         elif self.water == "none":
-            force = np.zeros_like(x)
-            sub = np.zeros(len(x), bool)
+            force, sub = np.zeros_like(x), np.zeros(len(x), bool)
+        else:
+            force, sub = self.readout.point_forces(x, v)
         o = self.options
         phi, length = module_shape(d.qpos, s.params, o.links_per_module, o.actuation, o.root)
         bend, extension = bend_extension(
@@ -149,8 +136,8 @@ class SnakeModel:
             s.params.radius,
         )  # the arithmetic of reference_from_qpos's q[6::2], q[7::2], to the last bit
         slices = {}
-        if isinstance(self.kernel, HullKernel) and self.water == "points":
-            slices = self.kernel.slice_outputs(d)  # the law that acted, per slice
+        if s.water.model == "volume" and self.water == "law":
+            slices = self.readout.slices(d)  # the law that acted, per slice
         return {
             **slices,
             "com": d.subtree_com[1].copy(),
@@ -166,66 +153,14 @@ class SnakeModel:
 
     def native_point_forces(self) -> np.ndarray:
         """Per-skin-point native water force (P, 3) [N] (:class:`NativeReadout`)."""
-        if self.readout is None:
+        if self.native is None:
             raise ValueError(f"no native water acts on this model (water {self.water!r})")
-        return self.readout.forces(self.model, self.data)
-
-    @property
-    def in_plugin(self) -> bool:
-        """Whether the compiled plugin evaluates the water law inside MuJoCo's step."""
-        return self.model.nplugin > 0
-
-    def transient_steps(self) -> int:
-        """Steps of the start refined by ``options.transient_substeps`` (0 when none)."""
-        o = self.options
-        if o.transient_substeps <= 1:
-            return 0
-        return math.ceil(o.transient_time / self.model.opt.timestep - 1e-9)
-
-    def substep_times(self, first: int, count: int) -> np.ndarray:
-        """The substeps' own times [s] of steps first .. first + count - 1 of the refined start
-        (``transient_substeps`` n per step of dt): (first + i / n) dt, i < count n; the one
-        rule of ``run_steps``, ``softsnake_mj.rollout`` and the Warp batches."""
-        n = self.options.transient_substeps
-        return (first + np.arange(count * n) / n) * self.model.opt.timestep
+        return self.native.forces(self.model, self.data)
 
     def run_steps(self, ctrl: np.ndarray, first: int) -> None:
-        """Steps first .. first + len(ctrl) - 1 with their pressures ``ctrl``: those of the
-        start's transient (:meth:`transient_steps`) as ``transient_substeps`` substeps of
-        dt / n each, with the pressures at the substeps' own times; then :meth:`advance`."""
-        dt = self.model.opt.timestep
-        n_fine = max(0, min(self.transient_steps() - first, len(ctrl)))
-        if n_fine:
-            n = self.options.transient_substeps
-            times = self.substep_times(first, n_fine)
-            self.model.opt.timestep = dt / n
-            try:
-                self.advance(self.controls(times), first * dt)
-            finally:
-                self.model.opt.timestep = dt
-        if len(ctrl) > n_fine:
-            self.advance(ctrl[n_fine:], (first + n_fine) * dt)
-
-    def advance(self, ctrl: np.ndarray, t0: float) -> None:
-        """Take len(ctrl) physics steps from simulated time t0 [s] with the given pressures."""
-        m, d, dt = self.model, self.data, self.model.opt.timestep
-        warn = d.warning[mujoco.mjtWarning.mjWARN_BADQACC]  # a live view: read once a step
-        kernel = self.kernel
-        numpy_law = self.water == "points" and not self.in_plugin
-        plugin_law = self.water == "points" and self.in_plugin
-        n = ctrl.shape[1]  # the pressures, ctrl[0 : 2 n] (model.controls)
-        for i in range(len(ctrl)):
-            d.ctrl[:n] = ctrl[i]
-            if numpy_law:
-                mujoco.mj_step1(m, d)
-                finish_points_step(m, d, kernel, kernel.step_forces(d))
-            elif plugin_law:
-                plugin_points_step(m, d)
-            else:
-                mujoco.mj_step(m, d)
-            if warn.number:
-                self.check(t0 + (i + 1) * dt)
-        self.check(t0 + len(ctrl) * dt)
+        """Steps first .. first + len(ctrl) - 1 with their pressures ``ctrl`` (the refined
+        start's with the pressures at the substeps' own times: ``Stepper.run``)."""
+        self.stepper.run(self.data, ctrl, first, self.controls)
 
 
 def _stats(snake: SnakeModel, duration: float, wall: float, n_steps: int) -> MujocoStats:
@@ -273,6 +208,7 @@ def simulate(
     """
     options = options or MjcfOptions()
     snake = SnakeModel.build(scenario, options)
+    snake.stepper.require_callback()
     dt = snake.model.opt.timestep
     t_out = output_times(scenario.duration, output_rate or scenario.output_rate)
     step_of = np.rint(t_out / dt).astype(int)

@@ -34,7 +34,8 @@ def curve_figure(result: TrainResult, baselines: dict[str, float]):
         ax.annotate(name, (1, value), fontsize=8, va="bottom")
     ax.set_xlabel("ARS iteration")
     ax.set_ylabel("return / maximum return")
-    ax.set_title(f"{result.config.task} on '{result.config.water}' water")
+    c = result.config
+    ax.set_title(f"{c.task}: the {c.law} law, {c.water} water")
     ax.legend(fontsize=8)
     fig.tight_layout()
     return fig

@@ -39,7 +39,8 @@ class TrainConfig:
 
     Attributes:
         task: "swim" or "swim_to_target".
-        water: the suite's water ("points", "native", "volume").
+        law: the water law (``WaterParams.model``: "points", "volume").
+        water: how MuJoCo executes it (``MjcfOptions.water``: "law", "native").
         time_limit: episode length [s].
         iterations: ARS iterations.
         directions: perturbations per iteration (2 episodes each).
@@ -50,7 +51,8 @@ class TrainConfig:
     """
 
     task: str = "swim"
-    water: str = "points"
+    law: str = "points"
+    water: str = "law"
     time_limit: float = 10.0
     iterations: int = 20
     directions: int = 4
@@ -65,6 +67,10 @@ class TrainConfig:
             raise ValueError(
                 f"TrainConfig.task must be 'swim' or 'swim_to_target', got {self.task!r}"
             )
+        if self.law not in ("points", "volume"):
+            raise ValueError(f"TrainConfig.law must be 'points' or 'volume', got {self.law!r}")
+        if self.water not in ("law", "native"):
+            raise ValueError(f"TrainConfig.water must be 'law' or 'native', got {self.water!r}")
         check_range(o, "time_limit", self.time_limit, 0.0, 1e4, low_open=True)
         check_range(o, "iterations", self.iterations, 1, 100000, integer=True)
         check_range(o, "directions", self.directions, 1, 1000, integer=True)
@@ -77,7 +83,12 @@ class TrainConfig:
         """The dm_control environment of the task (its random state reseeded per episode)."""
         from softsnake_mj import suite
 
-        kwargs = {"water": self.water, "time_limit": self.time_limit, "random": self.seed}
+        kwargs = {
+            "law": self.law,
+            "water": self.water,
+            "time_limit": self.time_limit,
+            "random": self.seed,
+        }
         return suite.load("soft_snake", self.task, task_kwargs=kwargs)
 
 

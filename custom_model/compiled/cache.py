@@ -1,50 +1,103 @@
-"""Keep numba's on-disk cache of the kernels consistent with their sources.
+"""Keep numba's on-disk cache of the kernels consistent with every source they are built from.
 
-numba checks a cached function against its own source file only: a kernel that calls into
-another file (``bdf.advance`` runs ``dynamics.rhs``, which runs ``kinematics`` and ``water``)
-keeps its stale machine code when only the callee's file changes. So the cache here is
-versioned by one digest of all of this package's sources: when any file changes, the cached
-kernels of the package's ``__pycache__`` are dropped before numba looks at them, and the next
-run compiles afresh. (With ``NUMBA_CACHE_DIR`` set, numba caches elsewhere and this guard does
-not apply: use a fresh directory after editing a kernel.)
+numba stamps a cached function with its own source file only: a kernel that calls into another
+file (``bdf.advance`` runs ``dynamics.rhs``, which runs ``kinematics`` and the laws) would keep
+its stale machine code when only the callee's file changes. :class:`KernelCacheLocator` keys
+every kernel of a kernel folder by one digest of all the sources that folder's kernels read
+(``KERNEL_FOLDERS``): the cache lives in a subfolder named by the digest (and carries it as its
+stamp), so a change to any of those sources makes numba compile afresh into a new subfolder.
+Nothing is deleted, and an entry of other sources is never even opened (its index may name
+types of modules that no longer exist).
+
+:func:`install` registers the locator with numba, before any kernel module is imported (this
+package's ``__init__`` does it). With ``NUMBA_CACHE_DIR`` set, the cache lives there, under the
+same stamps.
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
+from functools import cache
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-STAMP = "kernels.sha256"
+from numba.core import caching, config
+
+ROOT = Path(__file__).resolve().parents[2]  # the repository (the packages' parent folder)
+# Each kernel folder and the folders whose sources its kernels read (constants, callees).
+KERNEL_FOLDERS: dict[str, tuple[str, ...]] = {
+    "custom_model/compiled": ("custom_model/compiled", "custom_model/water"),
+    "softsnake_mj/law": ("softsnake_mj/law", "custom_model/compiled", "custom_model/water"),
+}
+
+_IN_TREE = getattr(caching, "InTreeCacheLocator", None) or caching._InTreeCacheLocator
+_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl
 
 
-def sources_digest(folder: Path = HERE) -> str:
-    """SHA-256 over the names and bytes of the package's .py files, in sorted order."""
+@cache
+def sources_digest(folders: tuple[str, ...]) -> str:
+    """SHA-256 over the names and bytes of the .py files of ``folders`` (relative to the
+    repository), in sorted order; computed once per process (sources do not change under it)."""
     h = hashlib.sha256()
-    for path in sorted(folder.glob("*.py")):
-        h.update(path.name.encode())
-        h.update(path.read_bytes())
+    for folder in folders:
+        for path in sorted((ROOT / folder).glob("*.py")):
+            h.update(f"{folder}/{path.name}".encode())
+            h.update(path.read_bytes())
     return h.hexdigest()
 
 
-def refresh(folder: Path = HERE) -> bool:
-    """Drop the cached kernels if the sources changed since they were written; True if it did.
+def user_cache() -> Path:
+    """$XDG_CACHE_HOME/softsnake/numba, else ~/.cache/softsnake/numba: where the kernels are
+    cached when the installation's own folders are read-only."""
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "softsnake" / "numba"
 
-    Failures to read or write (a read-only installation) leave everything as it is.
-    """
-    cache = folder / "__pycache__"
-    stamp = cache / STAMP
-    digest = sources_digest(folder)
+
+def kernel_folder(py_file: str | os.PathLike) -> str | None:
+    """The key of ``KERNEL_FOLDERS`` that holds ``py_file``, or None (not a kernel source)."""
     try:
-        if stamp.read_text().strip() == digest:
-            return False
-    except OSError:
-        pass
-    try:
-        cache.mkdir(exist_ok=True)
-        for f in list(cache.glob("*.nbi")) + list(cache.glob("*.nbc")):
-            f.unlink(missing_ok=True)
-        stamp.write_text(digest + "\n")
-    except OSError:
-        return False
-    return True
+        rel = Path(py_file).resolve().parent.relative_to(ROOT).as_posix()
+    except ValueError:
+        return None
+    return rel if rel in KERNEL_FOLDERS else None
+
+
+class KernelCacheLocator(_IN_TREE):
+    """numba's in-tree locator (``__pycache__`` beside the source, or ``NUMBA_CACHE_DIR``)
+    with the digest of the folder's sources as the stamp instead of the file's own."""
+
+    def __init__(self, py_func, py_file) -> None:  # noqa: ANN001 (numba's signature)
+        super().__init__(py_func, py_file)
+        folder = kernel_folder(py_file)
+        self._folders = KERNEL_FOLDERS[folder]
+        base = os.path.join(config.CACHE_DIR, folder) if config.CACHE_DIR else self._cache_path
+        self._cache_path = os.path.join(base, self.subfolder())
+
+    def subfolder(self) -> str:
+        """The digest's first 16 hex digits: one cache folder per version of the sources."""
+        return "kernels-" + sources_digest(self._folders)[:16]
+
+    def get_source_stamp(self) -> str:
+        return sources_digest(self._folders)
+
+    @classmethod
+    def from_function(cls, py_func, py_file):  # noqa: ANN001, ANN206 (numba's signature)
+        if kernel_folder(py_file) is None:
+            return None
+        self = cls(py_func, py_file)
+        try:
+            self.ensure_cache_path()
+        except OSError:  # a read-only installation: the user's cache folder instead
+            self._cache_path = str(user_cache() / kernel_folder(py_file) / self.subfolder())
+            try:
+                self.ensure_cache_path()
+            except OSError:
+                return None  # nowhere to write: compiled in memory, cached nowhere
+        return self
+
+
+def install() -> None:
+    """Put :class:`KernelCacheLocator` first among numba's locators (idempotent)."""
+    classes = _IMPL._locator_classes
+    if KernelCacheLocator not in classes:
+        classes.insert(0, KernelCacheLocator)

@@ -3,7 +3,7 @@
 The numpy :class:`custom_model.hull.HullSlices` is the specification and the test oracle; these
 kernels form the same samples from the hull slices of a :class:`~.kinematics.Work` (the
 entries after the mass nodes and the skin rings), call the one compiled law of
-:mod:`custom_model.compiled.volume` and map its result back:
+:mod:`custom_model.compiled.volume_law` and map its result back:
 
 - c = x + e y_s, v_c = v + omega x (e y_s), t = z_s, ds = weight L_j (L_j = ``Work.mod_f[0]``);
 - h += sum_s Jv^T F + Jw^T (e y_s x F + M)   (= Jc^T F + Jw^T M, Jc = Jv + Jw x e y_s);
@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from .kinematics import OK, Geometry, Work, cross3
-from .volume import VERTICAL, LawCoeffs, slice_derivatives, slice_law
+from .volume_law import VERTICAL, LawCoeffs, slice_derivatives, slice_law
 
 
 class Hull(NamedTuple):

@@ -1,6 +1,6 @@
 """The compiled path of the reference model: set-up, the integration driver and its errors.
 
-:class:`CompiledModel` is a :class:`custom_model.simulate.ReferenceModel` whose right-hand
+:class:`CompiledModel` is a :class:`custom_model.reference.ReferenceModel` whose right-hand
 side, Jacobian and outputs run in the numba kernels of this package; the numpy methods it
 overrides stay the specification (``ReferenceModel.rhs`` etc.), and ``model.dyn`` (the numpy
 ``SnakeDynamics``) stays available for diagnostics. Every array the kernels read is derived here
@@ -19,10 +19,12 @@ from ..conventions import bend_extension, wave_phases, wave_pressures
 from ..errors import SimulationError
 from ..kinematics import MAX_BEND, series_coefficients, split_global_xi
 from ..progress import SimulationProgress
+from ..reference import ReferenceModel
 from ..scenarios import Scenario
-from ..simulate import ReferenceModel, Solution, SolverOptions, output_times
+from ..solver import Solution, SolverOptions
 from ..stats import ReferenceStats, realtime_factor
-from ..trajectory import Trajectory
+from ..trajectory import Trajectory, output_times
+from ..water.registry import WATER_LAWS
 from ..water.volume import VERTICAL_LIMIT
 from . import bdf
 from .dynamics import NONFINITE, SINGULAR, Body, Buffers, Model, jacobian, rhs
@@ -30,10 +32,9 @@ from .gaits import CONSTANT, WAVE, Pressures
 from .hull import Hull, make_hull_work
 from .kinematics import BEND, EULER, LENGTH, Geometry, make_work, split_coefficients
 from .outputs import sample_outputs
-from .volume import VERTICAL, law_coeffs
-from .water import NONE, POINTS, VOLUME, Water, make_skin
+from .volume_law import VERTICAL, law_coeffs
+from .water import VOLUME, Water, make_skin
 
-LAWS = {"none": NONE, "points": POINTS, "volume": VOLUME}  # the laws the kernels implement
 STEPS_PER_CALL = 256  # BDF steps between returns to Python (progress updates)
 
 
@@ -41,20 +42,19 @@ def supported(scenario: Scenario, options: SolverOptions) -> str | None:
     """Why ``scenario`` cannot run on the compiled path (None when it can).
 
     The compiled path runs the BDF method with the analytic Jacobian, wave gaits (with their
-    ``ramp_time``) and constant gaits, no pressure lag, and the water laws of ``LAWS``; anything
-    else (a ``Gait.from_function`` Python callable, ``method="Radau"``/``"LSODA"``,
-    finite-difference Jacobians, ``pressure_time_constant > 0``) runs on the numpy path.
+    ``ramp_time``) and constant gaits, no pressure lag, and every water law of
+    ``WATER_LAWS``; anything else (a ``Gait.from_function`` Python callable,
+    ``method="Radau"``/``"LSODA"``, finite-difference Jacobians, ``pressure_time_constant >
+    0``) runs on the numpy path. The reason names the field that asks for it.
     """
     if scenario.gait.function is not None:
-        return "the gait is a Python function (Gait.from_function)"
+        return "Scenario.gait is a Python function (Gait.from_function)"
     if scenario.params.pressure_time_constant > 0.0:
-        return "the pressure lag (SnakeParams.pressure_time_constant > 0) has no compiled kernel"
+        return "SnakeParams.pressure_time_constant > 0 (the pressure lag has no compiled kernel)"
     if options.method != "BDF":
-        return f"method {options.method!r} is scipy's (the compiled integrator is BDF)"
+        return f"SolverOptions.method={options.method!r} is scipy's (the compiled one is BDF)"
     if not options.analytic_jacobian:
-        return "finite-difference Jacobians are scipy's (analytic_jacobian=False)"
-    if scenario.water.model not in LAWS:
-        return f"water model {scenario.water.model!r} has no compiled kernel"
+        return "SolverOptions.analytic_jacobian=False (finite differences are scipy's)"
     return None
 
 
@@ -126,7 +126,7 @@ def build(model: ReferenceModel) -> tuple[Model, Buffers]:
     sigma = np.asarray(dyn.sigma, float)
     n_rings = int(dyn.ring_xi.size)
     wat = Water(
-        LAWS[w.model],
+        WATER_LAWS[w.model].code,
         float(getattr(law, "drag_gain", 0.0)),
         float(getattr(law, "support_stiffness", 0.0)),
         float(getattr(law, "support_damping", 0.0)),

@@ -1,14 +1,13 @@
-"""Compiled water laws: the skin points of the rings, the "points" law of SPEC 4 and the
-dispatch to the "volume" slice law of SPEC 4b.
+"""The reference's water on its modal kinematics: the skin points of the rings, the "points"
+law on them and the dispatch to the "volume" slice law on the hull slices.
 
-The numpy laws of :mod:`custom_model.water` are the specification and the test oracle. A law is
-chosen by an integer code (``NONE``, ``POINTS``, ``VOLUME``) so that one compiled right-hand side
-serves every law. Laws that act on the skin points (``samples == "skin"``) go through
-:func:`point_force` / :func:`point_derivatives`; the slice law ("volume": force and moment per
-hull slice from its centre, tangent, angular velocity and length) runs in
-:mod:`custom_model.compiled.hull` on the hull slices of the same
-:class:`custom_model.compiled.kinematics.Work` (the entries after the rings);
-:func:`generalised_force` and :func:`stiffness_terms` are the dispatch.
+The laws' formulas are not here: the points law is :mod:`.points_law`, the volume law
+:mod:`.volume_law` (each law's one compiled form). A law is chosen by its code in
+``custom_model.water.WATER_LAWS`` (``NONE``, ``POINTS``, ``VOLUME``), so that one compiled
+right-hand side serves every law: the points law acts on the skin points of the rings, the
+volume law (force and moment per hull slice) runs in :mod:`custom_model.compiled.hull` on the
+hull slices of the same :class:`custom_model.compiled.kinematics.Work` (the entries after the
+rings); :func:`generalised_force` and :func:`stiffness_terms` are the dispatch.
 """
 
 from __future__ import annotations
@@ -18,12 +17,14 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from ..water.registry import WATER_LAWS
 from .hull import Hull, HullWork, hull_generalised, hull_state, hull_stiffness
 from .kinematics import OK, Geometry, Work, cross3
+from .points_law import points_force, points_gains
 
-NONE = 0
-POINTS = 1
-VOLUME = 2
+NONE = WATER_LAWS["none"].code
+POINTS = WATER_LAWS["points"].code
+VOLUME = WATER_LAWS["volume"].code
 
 
 class Water(NamedTuple):
@@ -54,8 +55,6 @@ class Skin(NamedTuple):
     force: np.ndarray  # (P, 3)
     submerged: np.ndarray  # (P,) bool
     offsets: np.ndarray  # (P, 3) from the ring centre
-    dfdx: np.ndarray  # (3, 3)
-    dfdv: np.ndarray  # (3, 3)
     jp: np.ndarray  # (N, 3) one point's Jacobian
     u: np.ndarray  # (N, 3)
 
@@ -65,7 +64,7 @@ def make_skin(n_points: int, n_dof: int) -> Skin:
     z = np.zeros
     return Skin(
         z((n_points, 3)), z((n_points, 3)), z((n_points, 3)), z(n_points, np.bool_),
-        z((n_points, 3)), z((3, 3)), z((3, 3)), z((n_dof, 3)), z((n_dof, 3)),
+        z((n_points, 3)), z((n_dof, 3)), z((n_dof, 3)),
     )  # fmt: skip
 
 
@@ -94,43 +93,16 @@ def skin_state(wat: Water, ws: Work, sk: Skin, n_rings: int, with_vel: bool) -> 
 
 
 @njit(cache=True)
-def points_law(wat: Water, z: float, v0: float, v1: float, v2: float) -> tuple[float, float, float]:
-    """The "points" force (f0, f1, f2) [N] on a submerged point at height z [m], velocity v."""
-    speed = np.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
-    g = -wat.drag_gain * speed
-    support = -wat.support_stiffness * (z - wat.surface_z) - wat.support_damping * v2
-    return g * v0, g * v1, g * v2 + max(support, 0.0)
-
-
-@njit(cache=True)
 def point_force(wat: Water, x: np.ndarray, v: np.ndarray, f: np.ndarray) -> bool:
     """The law's force f (3,) on one point at x, v; returns whether it is submerged."""
     f[0] = f[1] = f[2] = 0.0
     if wat.law != POINTS or not x[2] < wat.surface_z:
         return False
-    f[0], f[1], f[2] = points_law(wat, x[2], v[0], v[1], v[2])
+    f[0], f[1], f[2] = points_force(
+        wat.drag_gain, wat.support_stiffness, wat.support_damping, wat.surface_z, x[2],
+        v[0], v[1], v[2],
+    )  # fmt: skip
     return True
-
-
-@njit(cache=True)
-def point_derivatives(
-    wat: Water, x: np.ndarray, v: np.ndarray, dfdx: np.ndarray, dfdv: np.ndarray
-) -> None:
-    """d F / d x and d F / d v (3, 3) at one submerged point (row i, column j: dF_i / d_j)."""
-    dfdx[:, :] = 0.0
-    dfdv[:, :] = 0.0
-    if wat.law != POINTS:
-        return
-    speed = np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-    safe = speed if speed > 0.0 else 1.0
-    for i in range(3):
-        for j in range(3):
-            dfdv[i, j] = -wat.drag_gain * v[i] * v[j] / safe
-        dfdv[i, i] -= wat.drag_gain * speed
-    support = -wat.support_stiffness * (x[2] - wat.surface_z) - wat.support_damping * v[2]
-    if support > 0.0:
-        dfdx[2, 2] = -wat.support_stiffness
-        dfdv[2, 2] -= wat.support_damping
 
 
 @njit(cache=True)
@@ -161,7 +133,10 @@ def skin_generalised(wat: Water, geo: Geometry, ws: Work, n_rings: int, h: np.nd
             d0 = R[0, 0] * wat.rcos[k] + R[0, 1] * wat.rsin[k]
             d1 = R[1, 0] * wat.rcos[k] + R[1, 1] * wat.rsin[k]
             c0, c1, c2 = cross3(w[0], w[1], w[2], d0, d1, d2)
-            a0, a1, a2 = points_law(wat, x[2] + d2, v[0] + c0, v[1] + c1, v[2] + c2)
+            a0, a1, a2 = points_force(
+                wat.drag_gain, wat.support_stiffness, wat.support_damping, wat.surface_z,
+                x[2] + d2, v[0] + c0, v[1] + c1, v[2] + c2,
+            )  # fmt: skip
             f0 += a0
             f1 += a1
             f2 += a2
@@ -193,36 +168,18 @@ def generalised_force(
 
 
 @njit(cache=True)
-def add_point_stiffness(
-    jp: np.ndarray, d: np.ndarray, u: np.ndarray, out: np.ndarray, N: int
-) -> None:
-    """out += jp d jp^T for one point (jp: (N, 3), d: (3, 3); rows from N on are zero)."""
-    for l in range(N):
-        for c in range(3):
-            u[l, c] = d[c, 0] * jp[l, 0] + d[c, 1] * jp[l, 1] + d[c, 2] * jp[l, 2]
-    for k in range(N):
-        j0, j1, j2 = jp[k, 0], jp[k, 1], jp[k, 2]
-        if j0 == 0.0 and j1 == 0.0 and j2 == 0.0:
-            continue
-        for l in range(N):
-            out[k, l] += j0 * u[l, 0] + j1 * u[l, 1] + j2 * u[l, 2]
-
-
-@njit(cache=True)
 def add_points_stiffness(
-    wat: Water, jp: np.ndarray, v: np.ndarray, active: bool, kq: np.ndarray, cv: np.ndarray,
+    wat: Water, jp: np.ndarray, x: np.ndarray, v: np.ndarray, kq: np.ndarray, cv: np.ndarray,
     N: int, u: np.ndarray,
 ) -> None:  # fmt: skip
     """kq += jp (dF/dx) jp^T and cv += jp (dF/dv) jp^T for one submerged point of the
-    "points" law, lower triangles only: the law's derivatives (:func:`point_derivatives`) are
-    symmetric, dF/dv = -g (|v| I + v v^T / |v|) - c_w e_z e_z^T and dF/dx = -k_w e_z e_z^T
-    (the support terms only while the support pushes), so each update is a sum of symmetric
+    "points" law, lower triangles only: with the law's gains (``points_gains``: dF/dv =
+    a I + b v v^T + c e_z e_z^T, dF/dx = k e_z e_z^T) each update is a sum of symmetric
     rank-one terms; ``stiffness_terms`` mirrors them to the upper triangles."""
-    speed = np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-    a = -wat.drag_gain * speed
-    b = -wat.drag_gain / speed if speed > 0.0 else 0.0
-    kz = -wat.support_stiffness if active else 0.0
-    cz = -wat.support_damping if active else 0.0
+    a, b, cz, kz = points_gains(
+        wat.drag_gain, wat.support_stiffness, wat.support_damping, wat.surface_z, x[2],
+        v[0], v[1], v[2],
+    )  # fmt: skip
     for k in range(N):  # u = jp v
         u[k] = jp[k, 0] * v[0] + jp[k, 1] * v[1] + jp[k, 2] * v[2]
     for k in range(N):
@@ -240,11 +197,11 @@ def stiffness_terms(
     wat: Water, geo: Geometry, ws: Work, sk: Skin, hw: HullWork, n_rings: int, kq: np.ndarray,
     cv: np.ndarray, info: np.ndarray,
 ) -> int:  # fmt: skip
-    """kq = sum J^T (dS/dx) J and cv = sum J^T (dS/dv) J over the submerged points (a point
-    law) or the wet slices' terms (the volume law); returns a status code."""
+    """kq = sum J^T (dS/dx) J and cv = sum J^T (dS/dv) J over the submerged points (the
+    points law) or the wet slices' terms (the volume law); returns a status code."""
     kq[:, :] = 0.0
     cv[:, :] = 0.0
-    if wat.law == NONE:
+    if wat.law != POINTS and wat.law != VOLUME:
         return OK
     if wat.law == VOLUME:
         st = hull_state(wat.hull, ws, hw, info)
@@ -267,19 +224,9 @@ def stiffness_terms(
                 sk.jp[q, 0] = jv[q, 0] + c0
                 sk.jp[q, 1] = jv[q, 1] + c1
                 sk.jp[q, 2] = jv[q, 2] + c2
-            if wat.law == POINTS:
-                x, v = sk.x[i], sk.v[i]
-                support = (
-                    -wat.support_stiffness * (x[2] - wat.surface_z) - wat.support_damping * v[2]
-                )
-                add_points_stiffness(wat, sk.jp, v, support > 0.0, kq, cv, N, sk.u[:, 0])
-            else:
-                point_derivatives(wat, sk.x[i], sk.v[i], sk.dfdx, sk.dfdv)
-                add_point_stiffness(sk.jp, sk.dfdx, sk.u, kq, N)
-                add_point_stiffness(sk.jp, sk.dfdv, sk.u, cv, N)
-    if wat.law == POINTS:  # mirror the lower triangles the symmetric updates filled
-        for k in range(kq.shape[0]):
-            for l in range(k):
-                kq[l, k] = kq[k, l]
-                cv[l, k] = cv[k, l]
+            add_points_stiffness(wat, sk.jp, sk.x[i], sk.v[i], kq, cv, N, sk.u[:, 0])
+    for k in range(kq.shape[0]):  # mirror the lower triangles the symmetric updates filled
+        for l in range(k):
+            kq[l, k] = kq[k, l]
+            cv[l, k] = cv[k, l]
     return OK

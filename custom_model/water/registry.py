@@ -1,9 +1,11 @@
 """The one table of water laws, and the one check that a backend can run a law.
 
 ``WATER_LAWS`` maps every ``WaterParams.model`` name to its law class (None: not implemented
-yet) and the samples it needs ("skin" points or "hull" slices, see :mod:`.base`). Backends
-decide what they run with :func:`supported_models` and reject the rest with
-:func:`check_supported`, so a model no backend can run fails with the same message everywhere.
+yet), the samples it needs ("skin" points or "hull" slices, see :mod:`.base`) and its code, the
+integer by which every compiled path (the reference's kernels, MuJoCo's step) dispatches to the
+law's compiled form. Backends decide what they run with :func:`supported_models` and reject the
+rest with :func:`check_supported`, so a model no backend can run fails with the same message
+everywhere.
 """
 
 from __future__ import annotations
@@ -27,11 +29,13 @@ class WaterLawInfo:
         law: the law class, made as ``law(water)`` (point laws) or ``law(water, gravity)``
             (slice laws, see :func:`make_water_law`); None while the model is not implemented.
         samples: what the law is evaluated at: "skin" (points) or "hull" (slices).
+        code: the law's number in the compiled dispatch (distinct per law).
         summary: one line for listings.
     """
 
     law: type | None
     samples: str
+    code: int
     summary: str
 
     def __post_init__(self) -> None:
@@ -42,11 +46,12 @@ class WaterLawInfo:
 
 
 WATER_LAWS: dict[str, WaterLawInfo] = {
-    "points": WaterLawInfo(PointsLaw, "skin", "the paper's drag and support on skin points"),
-    "none": WaterLawInfo(NoWater, "skin", "no water (free flight)"),
-    "volume": WaterLawInfo(VolumeLaw, "hull", "buoyancy and drag per hull slice (SPEC 4b)"),
+    "points": WaterLawInfo(PointsLaw, "skin", 1, "the paper's drag and support on skin points"),
+    "none": WaterLawInfo(NoWater, "skin", 0, "no water (free flight)"),
+    "volume": WaterLawInfo(VolumeLaw, "hull", 2, "buoyancy and drag per hull slice (SPEC 4b)"),
 }
 assert tuple(WATER_LAWS) == WATER_MODELS, "WATER_LAWS must list every WaterParams.model"
+assert len({i.code for i in WATER_LAWS.values()}) == len(WATER_LAWS), "codes must be distinct"
 
 
 def supported_models(samples: Iterable[str] = ("skin",)) -> tuple[str, ...]:

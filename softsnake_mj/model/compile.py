@@ -15,7 +15,9 @@ import mujoco
 
 from custom_model.params import SnakeParams, WaterParams
 
+from ..law import tables
 from ..options import MjcfOptions
+from ..water.mode import acting_water
 from .assemble import model_tree, native_water
 from .controls import pressure_count
 from .robot import robot_tree
@@ -24,7 +26,7 @@ from .timestep import derive_timestep
 from .xmlfmt import to_text
 
 MODELS_DIR = Path(__file__).resolve().parent.parent.parent / "models"
-COMMITTED_WATERS = ("points", "native")
+COMMITTED_WATERS = {"points": "law", "native": "native"}  # file name -> MjcfOptions.water
 
 
 def resolve(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
@@ -80,12 +82,17 @@ def strip_added_mass(model: mujoco.MjModel) -> None:
 
 
 def prepare(model: mujoco.MjModel) -> mujoco.MjModel:
-    """What every stepped model gets after compilation: no added mass, no autoreset
-    (divergence must stop the run with its time, not silently restart it from qpos0) and,
-    under the native water, dense Jacobians: it has no constraint rows (its support is
-    actuators), and MuJoCo's dense path is then the cheaper one (measured 0-5 % a step on
-    the points' native model, 5-9 % on the volume's). Not in the MJCF: MuJoCo Warp takes
-    sparse Jacobians only beyond 60 dofs (``softsnake_mj.warp`` resets it)."""
+    """What every stepped model gets after compilation: the law's tables resolved against
+    its bodies and joints (``softsnake_mj.law.tables.resolve``: a model whose law acts steps
+    only once they are), no added mass, no autoreset (divergence must stop the run with its
+    time, not silently restart it from qpos0) and, under the native water, dense Jacobians:
+    it has no constraint rows (its support is actuators), and MuJoCo's dense path is then the
+    cheaper one (measured 0-5 % a step on the points' native model, 5-9 % on the volume's).
+    Not in the MJCF: MuJoCo Warp takes sparse Jacobians only beyond 60 dofs
+    (``softsnake_mj.warp`` resets it)."""
+    found = tables.find(model)
+    if found is not None:
+        tables.resolve(model, found)
     strip_added_mass(model)
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
     if pressure_count(model) < model.nu:  # the native support's actuators
@@ -106,16 +113,17 @@ def model_paths(water_model: str, folder: Path = MODELS_DIR) -> tuple[Path, Path
 
 
 def default_models() -> dict[str, str]:
-    """The committed files, name -> text: default parameters and options, both water models,
-    each as a robot file and a scene that includes it. The law path is numpy's: the files
-    load in any MuJoCo without the compiled plugin (it changes how the law runs, not the
-    model's bodies, tendons or actuators)."""
+    """The committed files, name -> text: default parameters and options, the points law
+    executed both ways (the law at every step, "points", and the native water), each as a
+    robot file and a scene that includes it. The law's file carries its tables (a custom
+    numeric): stepped with ``softsnake_mj`` imported and the model prepared
+    (:func:`prepare`), the law acts; in any other MuJoCo the file loads and has no water."""
     files = {}
     params, water = SnakeParams(), WaterParams()
-    for w in COMMITTED_WATERS:
-        robot, scene = model_paths(w)
-        files[robot.name] = robot_mjcf(params, water, MjcfOptions(water=w, law_path="numpy"))
-        files[scene.name] = scene_mjcf(robot.name, water, w)
+    for name, w in COMMITTED_WATERS.items():
+        robot, scene = model_paths(name)
+        files[robot.name] = robot_mjcf(params, water, MjcfOptions(water=w))
+        files[scene.name] = scene_mjcf(robot.name, water, acting_water(water, MjcfOptions(water=w)))
     return files
 
 

@@ -15,14 +15,14 @@ import numpy as np
 from custom_model.kinematics import R0
 from custom_model.params import SnakeParams, WaterParams
 
+from ..law import tables
 from ..options import MjcfOptions
 from ..water.coefficients import NativeCoefficients
-from ..water.plugin import law_in_plugin
+from ..water.mode import acting_water
 from .defaults import chain_defaults, coupling_defaults, native_defaults
 from .geometry import ChainGeometry, chain_geometry
 from .hull_native import HullNative
 from .native import NativeLayout, native_geoms, support_actuators, supports
-from .plugin import points_plugin
 from .root import root_node
 from .xmlfmt import num, quat, vec
 
@@ -75,8 +75,10 @@ def header(
     options: MjcfOptions,
     timestep: float,
     density: float | None,
+    law: bool = False,
 ) -> None:
-    """compiler, option and size; ``density`` [kg/m^3] of the native water's fluid, or None."""
+    """compiler, option and size; ``density`` [kg/m^3] of the native water's fluid, or None;
+    ``law``: the userdata the law's kernel reports through (``softsnake_mj.law.tables``)."""
     ET.SubElement(root, "compiler", angle="radian", autolimits="true")
     opt = ET.SubElement(
         root,
@@ -99,7 +101,9 @@ def header(
     if density is not None:
         opt.set("density", num(density))
         opt.set("viscosity", "0")
-    ET.SubElement(root, "size", memory="8M")
+    size = ET.SubElement(root, "size", memory="8M")
+    if law:
+        size.set("nuserdata", str(tables.N_USERDATA))
 
 
 def link_body(parent: ET.Element, k: int, geo: ChainGeometry, root_k: int = 0) -> ET.Element:
@@ -262,11 +266,13 @@ def robot_tree(
     geo = chain_geometry(params, water, options.links_per_module)
     name = f"soft_snake_{geo.n}x{geo.N}_{options.water}_{options.coupling}"
     root = ET.Element("mujoco", model=name)
-    header(root, params, options, timestep, water.density if native is not None else None)
+    law = acting_water(water, options) == "law"
+    density = water.density if native is not None else None
+    header(root, params, options, timestep, density, law)
     top = chain_defaults(root, params, geo.N, marker_group, options.actuation, options.root)
     fixed_act = options.actuation == "fixed"
     if options.coupling == "equality":
-        gains = coupling_gains(params, geo.N, options.actuation, options.coupling_stiffness)
+        gains = coupling_gains(params, geo.N, options.actuation, options.coupling_scale)
         coupling_defaults(top, gains, marker_group, modal_n=geo.N if fixed_act else None)
     if native is not None:
         native_defaults(top, native)
@@ -274,9 +280,9 @@ def robot_tree(
     ET.SubElement(asset, "material", name="skin", rgba="0.85 0.45 0.2 1")
     root_k = root_node(geo.nb, options.root)
     layout = NativeLayout.of(geo) if native is not None else None
-    base = chain(ET.SubElement(root, "worldbody"), geo, native, root_k, layout)
-    if law_in_plugin(water, options):
-        points_plugin(root, base, geo, water)
+    chain(ET.SubElement(root, "worldbody"), geo, native, root_k, layout)
+    if law:  # the law's tables, read by its kernel inside MuJoCo's step (softsnake_mj.law)
+        tables.numeric_element(root, tables.build(params, water, geo, options.actuation))
     tendons = actuators(root, params, geo.N, options.actuation)
     if options.coupling == "equality":
         coupling_tendons(tendons, params, geo.N, options.actuation)

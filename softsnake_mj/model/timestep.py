@@ -14,12 +14,12 @@ import mujoco
 import numpy as np
 
 from custom_model.params import SnakeParams, WaterParams
+from custom_model.water.volume import hull_section
 
+from ..law.tables import MAX_DAMPING_STEP
 from ..options import MjcfOptions
 from ..water.coefficients import water_coefficients
 from ..water.mode import acting_water
-from ..water.skin import SkinKernel
-from ..water.step import MAX_DAMPING_STEP
 from .assemble import probe_model
 from .coordinates import floating_qpos
 from .geometry import chain_geometry
@@ -74,6 +74,35 @@ def tendon_jacobian(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     return jac
 
 
+def float_depth(params: SnakeParams, water: WaterParams) -> float:
+    """The volume law's floating depth d0 [m] of the hull centre of a straight body at rest:
+    rho A(d0) L0 = m per module (SPEC 4b), by bisection on the monotone A(d)."""
+    target = params.module_mass / (water.density * params.rest_length)
+    lo, hi = -water.hull_radius, water.hull_radius
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if float(hull_section(np.array([mid]), water.hull_radius).area[0]) < target:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def hull_jacobians(
+    model: mujoco.MjModel, data: mujoco.MjData, geo_nb: int, offset: float
+) -> np.ndarray:
+    """d z / d qvel (nb, nv) of each link's hull centre, its node moved by ``offset`` [m]
+    along the link's y (the hull side; the volume law's float acts there)."""
+    jacp = np.zeros((3, model.nv))
+    out = []
+    for k in range(geo_nb):
+        body = model.body(f"link{k}").id  # by name: root "middle" renumbers
+        point = data.xpos[body] + offset * data.xmat[body].reshape(3, 3)[:, 1]
+        mujoco.mj_jac(model, data, jacp, None, point, body)
+        out.append(jacp[2].copy())
+    return np.array(out)
+
+
 def _support(
     model: mujoco.MjModel,
     data: mujoco.MjData,
@@ -81,15 +110,28 @@ def _support(
     water: WaterParams,
     options: MjcfOptions,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The water support in qvel space, stiffness and damping (nv, nv): k_w, c_w on every
-    keel point (the native model's own coefficients under "native"); zero without water."""
+    """The water support in qvel space, stiffness and damping (nv, nv), of the law that acts
+    (its native approximation's where MuJoCo runs it natively): the points law's k_w, c_w on
+    every keel point (the native coefficients under "native"); the volume law's float
+    linearised at its depth d0, rho g w(d0) and c_v w(d0) per length on each link's share,
+    at its hull centre; zero without water."""
     mode = acting_water(water, options)
+    nv = model.nv
+    if mode == "none":
+        return np.zeros((nv, nv)), np.zeros((nv, nv))
+    if water.model == "volume":
+        geo = chain_geometry(params, water, options.links_per_module)
+        sec = hull_section(np.array([float_depth(params, water)]), water.hull_radius)
+        share = np.full(geo.nb, 2 * geo.h)
+        share[[0, -1]] = geo.h
+        jz = hull_jacobians(model, data, geo.nb, water.hull_offset)
+        k = water.density * params.gravity * float(sec.width[0]) * share
+        c = water.heave_damping * float(sec.width[0]) * share
+        return jz.T @ (k[:, None] * jz), jz.T @ (c[:, None] * jz)
     k_w, c_w = water.support_stiffness, water.support_damping
     if mode == "native":
         coef = water_coefficients(water, options)
         k_w, c_w = coef.support_stiffness, coef.support_damping
-    if mode == "none":
-        return np.zeros((model.nv, model.nv)), np.zeros((model.nv, model.nv))
     jz = keel_jacobians(model, data, params, water, options.links_per_module)
     jj = jz.T @ jz
     return k_w * jj, c_w * jj
@@ -195,14 +237,18 @@ def stability_limit(
 def support_damping_rate(
     model: mujoco.MjModel, params: SnakeParams, water: WaterParams, links_per_module: int
 ) -> float:
-    """The explicit support damping's rate max_b c_w n_b / m_b [1/s] of the floating chain
-    with its keel rows wet (n_b the blend weights of the keel points link b carries, m_b its
-    mass): what ``SkinKernel.step_forces`` returns and the step compares with
-    MAX_DAMPING_STEP / dt (``softsnake_mj.water.step``)."""
+    """The points law's explicit support damping rate max_b c_w n_b / m_b [1/s] of the
+    floating chain with its keel rows wet (n_b the blend weights (1 - f, f) of the keel points
+    link b carries, m_b its mass): what the law's kernel reports and the stepper compares with
+    MAX_DAMPING_STEP / dt (``softsnake_mj.stepper``)."""
     geo = chain_geometry(params, water, links_per_module)
-    kernel = SkinKernel(model, geo, water)
     ring = geo.keel_points() // geo.sigma.size
-    return float((kernel.weights[ring].sum(axis=0) * kernel.damping_rate).max())
+    k, f = geo.ring_body[ring], geo.ring_frac[ring]
+    carried = np.zeros(geo.nb)
+    np.add.at(carried, k, 1 - f)
+    np.add.at(carried, k + 1, f)
+    mass = np.array([model.body_mass[model.body(f"link{b}").id] for b in range(geo.nb)])
+    return float((carried * (water.support_damping / mass)).max())
 
 
 @functools.lru_cache(maxsize=128)  # a pure function of frozen inputs
@@ -225,7 +271,7 @@ def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOption
     )
     if params.damping > 0.0:
         step = min(step, params.damping / params.stiffness / RELAXATION_STEPS)
-    if mode == "points" and water.model == "points" and water.support_damping > 0.0:
+    if mode == "law" and water.model == "points" and water.support_damping > 0.0:
         rate = support_damping_rate(model, params, water, options.links_per_module)
         step = min(step, MAX_DAMPING_STEP / rate)
     return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * step)))

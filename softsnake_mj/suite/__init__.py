@@ -33,13 +33,13 @@ def load(
         domain_name: "soft_snake" (the only domain).
         task_name: one of ``TASK_NAMES``.
         task_kwargs: the task function's arguments (``random`` seed, ``time_limit`` [s],
-            ``water`` "points"|"native"|"volume", ``links_per_module``, ``target_speed``
-            [body lengths/s], ``pressure_time_constant`` [s], ``action_units``
-            "normalized"|"bar", ``law_path`` "numpy"|"plugin", ``heading_range`` [rad]
-            (swim), ``target_distance`` [m]
-            (swim_to_target), ``params``, ``water_params``, ``mjcf_options`` (the model's
-            other ``MjcfOptions`` fields, e.g. ``MjcfOptions.fast()``; the step's
-            ``transient_substeps`` are not applied by the dm_control physics)).
+            ``law`` "points"|"volume" (``WaterParams.model``), ``water`` "law"|"native"
+            (``MjcfOptions.water``), ``links_per_module``, ``target_speed`` [body
+            lengths/s], ``pressure_time_constant`` [s], ``action_units`` "normalized"|"bar",
+            ``heading_range`` [rad] (swim), ``target_distance`` [m] (swim_to_target),
+            ``params``, ``water_params``, ``mjcf_options`` (the model's other
+            ``MjcfOptions`` fields, e.g. ``MjcfOptions.fast()``, the refined start
+            included)).
         environment_kwargs: passed to ``control.Environment`` (``flat_observation``, ...).
         visualize_reward: colour the body and target by the reward (dm_control's materials
             "self", "effector", "target").

@@ -52,6 +52,7 @@ from __future__ import annotations
 import collections
 import dataclasses
 import math
+import warnings
 
 import numpy as np
 from dm_control.rl import control
@@ -81,22 +82,26 @@ DOMAIN_NAME = "soft_snake"
 CONTROL_TIMESTEP = 1.0 / 30.0  # s, the paper's 30 Hz
 DEFAULT_TIME_LIMIT = 30.0  # s, as the suite's swimmer
 DEFAULT_PRESSURE_TIME_CONSTANT = 0.2  # s, valve + tubing lag of the actuators (docstring)
-# body lengths/s (n L0 = 0.45 m) per water: the fastest serpentine wave's steady speed at the
-# default lag and MjcfOptions(), rounded down (docs/suite.md, "Target speeds"): "points" the
-# omega = 2 rad/s, delta = pi/8 wave's 5.6 mm/s (native 5.8 mm/s: the same target, its
-# approximation); "volume" the omega = 5 rad/s, delta = pi/2 wave's 168 mm/s.
-TARGET_SPEEDS = {"points": 0.012, "native": 0.012, "volume": 0.37}
-# (omega [rad/s], delta [rad]) of the wave each target is measured from (tests replay it).
-TARGET_GAITS = {
-    "points": (2.0, math.pi / 8),
-    "native": (2.0, math.pi / 8),
-    "volume": (5.0, math.pi / 2),
+# body lengths/s (n L0 = 0.45 m) per (law, water): the fastest serpentine wave's steady speed
+# at the default lag and MjcfOptions(), rounded down (docs/suite.md, "Target speeds"): the
+# points law's omega = 2 rad/s, delta = pi/8 wave's 5.6 mm/s (native 5.8 mm/s: the same
+# target, its approximation); the volume law's omega = 5 rad/s, delta = pi/2 wave's 168 mm/s
+# (native 144 mm/s).
+TARGET_SPEEDS = {
+    ("points", "law"): 0.012,
+    ("points", "native"): 0.012,
+    ("volume", "law"): 0.37,
+    ("volume", "native"): 0.32,
 }
-DEFAULT_TARGET_SPEED = TARGET_SPEEDS["points"]  # body lengths/s (also the Warp env's, native)
+# (omega [rad/s], delta [rad]) of the wave each law's target is measured from (tests replay it).
+TARGET_GAITS = {"points": (2.0, math.pi / 8), "volume": (5.0, math.pi / 2)}
+DEFAULT_TARGET_SPEED = TARGET_SPEEDS[("points", "law")]  # body lengths/s
 SPEED_AVERAGING_TIME = 1.0  # s, time constant of the averaged speed the rewards read
 DEFAULT_HEADING_RANGE = math.pi / 6  # rad, swim's direction offset from the initial heading
 DEFAULT_TARGET_DISTANCE = (0.1, 0.3)  # m from the initial head
-WATERS = ("points", "native", "volume")
+LAWS = ("points", "volume")  # WaterParams.model values the tasks swim in
+WATERS = ("law", "native")  # MjcfOptions.water
+WATER_ALIASES = {"points": ("points", "law"), "volume": ("volume", "law")}  # the old words
 
 
 def start_qpos(physics: SnakePhysics, q: np.ndarray) -> np.ndarray:
@@ -106,13 +111,15 @@ def start_qpos(physics: SnakePhysics, q: np.ndarray) -> np.ndarray:
     return qpos_from_reference(q, physics.config.params, o.links_per_module, o.actuation, o.root)
 
 
-def target_speed_for(water: str, target_speed: float | None = None) -> float:
-    """The task's target speed [body lengths/s]: ``target_speed`` if given, else the water's
-    (``TARGET_SPEEDS``: what the fastest wave swims there, so the reward saturates where good
-    gaits do, not where one water's gaits happen to)."""
-    if water not in WATERS:
-        raise ValueError(f"soft_snake water must be one of {WATERS}, got {water!r}")
-    return TARGET_SPEEDS[water] if target_speed is None else float(target_speed)
+def target_speed_for(law: str, water: str, target_speed: float | None = None) -> float:
+    """The task's target speed [body lengths/s]: ``target_speed`` if given, else the law's and
+    water's (``TARGET_SPEEDS``: what the fastest wave swims there, so the reward saturates
+    where good gaits do, not where one law's gaits happen to)."""
+    if (law, water) not in TARGET_SPEEDS:
+        raise ValueError(
+            f"soft_snake (law, water) must be one of {list(TARGET_SPEEDS)}, got {(law, water)!r}"
+        )
+    return TARGET_SPEEDS[(law, water)] if target_speed is None else float(target_speed)
 
 
 def speed_reward(speed: float, target_speed: float) -> float:
@@ -341,87 +348,101 @@ def _environment(
     return control.Environment(physics, task, time_limit=(n_steps - 0.5) * step, **kwargs)
 
 
-def task_options(
-    water: str,
-    links_per_module: int | None,
-    law_path: str | None,
-    mjcf_options: MjcfOptions | None,
-) -> MjcfOptions:
-    """The model's options (:func:`configure`): ``mjcf_options`` (default ``MjcfOptions()``:
-    the "points" law compiled in the plugin) with the water and the fields given replaced."""
-    base = mjcf_options or MjcfOptions()
-    fields: dict[str, object] = {"water": water}
-    if links_per_module is not None:
-        fields["links_per_module"] = links_per_module
-    if law_path is not None:
-        fields["law_path"] = law_path
-    return dataclasses.replace(base, **fields)
+def law_and_water(law: str, water: str) -> tuple[str, str]:
+    """The task's (law, water), the old single words accepted: ``water="points"`` or
+    ``"volume"`` named the law executed at every step (a DeprecationWarning).
+
+    Raises:
+        ValueError: an unknown law or water, or an old word beside a law that contradicts it.
+    """
+    if water in WATER_ALIASES:
+        old_law, water_now = WATER_ALIASES[water]
+        if law not in ("points", old_law):
+            raise ValueError(
+                f"soft_snake water={water!r} names the law {old_law!r}, but law={law!r}"
+            )
+        warnings.warn(
+            f"soft_snake water={water!r} is now law={old_law!r}, water={water_now!r}",
+            DeprecationWarning,
+            stacklevel=3,
+        )
+        law, water = old_law, water_now
+    if law not in LAWS:
+        raise ValueError(f"soft_snake law must be one of {LAWS}, got {law!r}")
+    if water not in WATERS:
+        raise ValueError(f"soft_snake water must be one of {WATERS}, got {water!r}")
+    return law, water
 
 
 def configure(
+    law: str,
     water: str,
     links_per_module: int | None,
     params: SnakeParams | None,
     water_params: WaterParams | None,
     pressure_time_constant: float,
     target: bool,
-    law_path: str | None = None,
     mjcf_options: MjcfOptions | None = None,
 ) -> tuple[SnakeParams, WaterParams, SnakePhysics]:
     """The robot (with the task's pressure lag), the water and the compiled physics.
 
-    ``water`` "volume" runs ``WaterParams(model="volume")``'s law at every physics step; the
-    backend's own check raises a clear ValueError where it cannot (yet) run it. ``law_path``
-    is ``MjcfOptions.law_path`` ("plugin", the default: the "points" law compiled, several
-    times the steps/s of "numpy", its oracle; ``docs/suite.md``). ``mjcf_options`` (e.g.
-    ``MjcfOptions.fast()``) gives every other field of the model; its ``water`` is
-    replaced by ``water``'s, its ``links_per_module`` and ``law_path`` by those given
-    (None: the options', else ``MjcfOptions()``'s)."""
-    if water not in WATERS:
-        raise ValueError(f"soft_snake water must be one of {WATERS}, got {water!r}")
+    ``law`` is ``WaterParams.model`` ("points", "volume"), ``water`` ``MjcfOptions.water``
+    ("law": the law itself at every physics step; "native": MuJoCo's approximation of it).
+    ``mjcf_options`` (e.g. ``MjcfOptions.fast()``) gives every other field of the model; its
+    ``links_per_module`` is replaced by the one given (None: the options', else
+    ``MjcfOptions()``'s).
+
+    Raises:
+        ValueError: ``water_params`` of another law than ``law``, or ``mjcf_options`` of
+            another water than ``water`` (both fields named).
+    """
     params = params or SnakeParams()
     check_range("soft_snake", "pressure_time_constant", pressure_time_constant, 0.0, 100.0)
     params = dataclasses.replace(params, pressure_time_constant=float(pressure_time_constant))
-    water_params = water_params or WaterParams()
-    if water == "volume":
-        water_params = dataclasses.replace(water_params, model="volume")
-    mode = "points" if water == "volume" else water
-    options = task_options(mode, links_per_module, law_path, mjcf_options)
-    physics = SnakePhysics.build(params, water_params, options, target=target)
+    if water_params is None:
+        water_params = WaterParams(model=law)
+    elif water_params.model != law:
+        raise ValueError(
+            f"soft_snake law={law!r} but water_params has WaterParams.model={water_params.model!r}"
+        )
+    if mjcf_options is not None and mjcf_options.water != water:
+        raise ValueError(
+            f"soft_snake water={water!r} but mjcf_options has MjcfOptions.water="
+            f"{mjcf_options.water!r}"
+        )
+    base = mjcf_options or MjcfOptions(water=water)
+    if links_per_module is not None:
+        base = dataclasses.replace(base, links_per_module=links_per_module)
+    physics = SnakePhysics.build(params, water_params, base, target=target)
     return params, water_params, physics
 
 
 def swim(
     time_limit: float = DEFAULT_TIME_LIMIT,
     random=None,
-    water: str = "points",
+    law: str = "points",
+    water: str = "law",
     links_per_module: int | None = None,
     target_speed: float | None = None,
     heading_range: float = DEFAULT_HEADING_RANGE,
     pressure_time_constant: float = DEFAULT_PRESSURE_TIME_CONSTANT,
     action_units: str = "normalized",
-    law_path: str | None = None,
     params: SnakeParams | None = None,
     water_params: WaterParams | None = None,
     environment_kwargs: dict | None = None,
     mjcf_options: MjcfOptions | None = None,
 ) -> control.Environment:
     """The ``swim`` task (module docstring); ``random`` seeds the heading and direction;
-    ``target_speed`` [body lengths/s] (None: the water's, ``TARGET_SPEEDS``);
+    ``law`` ("points", "volume") and ``water`` ("law", "native") as :func:`configure`;
+    ``target_speed`` [body lengths/s] (None: the law's and water's, ``TARGET_SPEEDS``);
     ``pressure_time_constant`` [s] replaces ``params``' own; ``links_per_module`` (default
-    ``MjcfOptions()``'s), ``law_path`` (default "plugin") and ``mjcf_options`` choose the
-    model (:func:`configure`)."""
+    ``MjcfOptions()``'s) and ``mjcf_options`` choose the model."""
+    law, water = law_and_water(law, water)
     params, water_params, physics = configure(
-        water,
-        links_per_module,
-        params,
-        water_params,
-        pressure_time_constant,
-        target=False,
-        law_path=law_path,
-        mjcf_options=mjcf_options,
-    )
-    speed = target_speed_for(water, target_speed)
+        law, water, links_per_module, params, water_params, pressure_time_constant,
+        target=False, mjcf_options=mjcf_options,
+    )  # fmt: skip
+    speed = target_speed_for(law, water, target_speed)
     task = Swim(params, water_params, heading_range, speed, action_units, random=random)
     return _environment(physics, task, time_limit, environment_kwargs)
 
@@ -429,13 +450,13 @@ def swim(
 def swim_to_target(
     time_limit: float = DEFAULT_TIME_LIMIT,
     random=None,
-    water: str = "points",
+    law: str = "points",
+    water: str = "law",
     links_per_module: int | None = None,
     target_distance: tuple[float, float] = DEFAULT_TARGET_DISTANCE,
     target_speed: float | None = None,
     pressure_time_constant: float = DEFAULT_PRESSURE_TIME_CONSTANT,
     action_units: str = "normalized",
-    law_path: str | None = None,
     params: SnakeParams | None = None,
     water_params: WaterParams | None = None,
     environment_kwargs: dict | None = None,
@@ -443,17 +464,12 @@ def swim_to_target(
 ) -> control.Environment:
     """The ``swim_to_target`` task; ``random`` seeds the heading and the target;
     ``target_speed`` as for :func:`swim` (the approach speed's)."""
+    law, water = law_and_water(law, water)
     params, water_params, physics = configure(
-        water,
-        links_per_module,
-        params,
-        water_params,
-        pressure_time_constant,
-        target=True,
-        law_path=law_path,
-        mjcf_options=mjcf_options,
-    )
-    speed = target_speed_for(water, target_speed)
+        law, water, links_per_module, params, water_params, pressure_time_constant,
+        target=True, mjcf_options=mjcf_options,
+    )  # fmt: skip
+    speed = target_speed_for(law, water, target_speed)
     task = SwimToTarget(params, water_params, target_distance, speed, action_units, random=random)
     return _environment(physics, task, time_limit, environment_kwargs)
 

@@ -33,9 +33,9 @@ from custom_model.trajectory import Trajectory, output_times
 
 from .. import MjcfOptions, qpos_from_reference, qvel_from_reference
 from ..model.controls import pressure_count
-from ..rollout import BATCHED_WATERS  # the water modes that run inside MuJoCo's own step
 from ..simulate import SnakeModel
 from ..stats import MujocoStats
+from ..water.mode import acting_water
 from .batch import WarpBatch
 
 ON_ERROR = ("raise", "return")
@@ -154,8 +154,8 @@ def run_batch(
 
     Args:
         scenarios: what to run.
-        options: the MuJoCo options; water must be "native" or "none" (the "points" law is
-            Python at every step and cannot run on the device). Default
+        options: the MuJoCo options; the acting water must be "native" or "none" (the law
+            runs as MuJoCo's passive callback, which MuJoCo Warp does not call). Default
             ``MjcfOptions(water="native")``.
         device: warp device ("cpu", "cuda:0"); None: CUDA when present, else CPU.
         output_rate: samples per second overriding each ``scenario.output_rate`` [Hz].
@@ -164,11 +164,13 @@ def run_batch(
     ``simulate``: the first ``transient_time`` at dt / n.
     """
     options = options or MjcfOptions(water="native")
-    if options.water not in BATCHED_WATERS:
-        raise ValueError(
-            f"MjcfOptions.water={options.water!r} cannot run on MuJoCo Warp (the law runs in "
-            "Python at every step); use water='native' or 'none'"
-        )
+    for sc in scenarios:
+        if acting_water(sc.water, options) == "law":
+            raise ValueError(
+                f"MjcfOptions.water={options.water!r} cannot run on MuJoCo Warp with "
+                f"WaterParams.model={sc.water.model!r} (the law runs as MuJoCo's passive "
+                "callback, which Warp does not call); use water='native'"
+            )
     groups: dict[tuple[str, str], list[int]] = {}
     for i, sc in enumerate(scenarios):  # the MJCF is a function of (params, water, options)
         groups.setdefault((repr(sc.params), repr(sc.water)), []).append(i)
@@ -283,8 +285,8 @@ class _RefinedStart:
         self.engine = engine
         self.dt = snake.model.opt.timestep
         self.n = snake.options.transient_substeps
-        self.n_fine = min(snake.transient_steps(), n_steps)
-        times = snake.substep_times(0, self.n_fine)
+        self.n_fine = min(snake.stepper.transient_steps(), n_steps)
+        times = snake.stepper.substep_times(0, self.n_fine)
         self.fine = np.stack(
             [gait_controls(sc, np.minimum(times, sc.duration)) for sc in batch], axis=1
         )

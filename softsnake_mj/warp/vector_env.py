@@ -65,8 +65,12 @@ class SwimVectorEnv(VectorEnv):
         time_limit: episode length [s] (round(time_limit / control step) steps).
         links_per_module, target_speed [body lengths/s], heading_range [rad],
         pressure_time_constant [s], action_units, params, water_params, mjcf_options: as the
-            task function ``softsnake_mj.suite.soft_snake.swim`` (water is "native"; the
-            Warp batch steps at the options' step, without their ``transient_substeps``).
+            task function ``softsnake_mj.suite.soft_snake.swim`` (water is "native"). The
+            start of an episode is refined as the physics refines it
+            (``MjcfOptions.transient_substeps``, ``softsnake_mj.stepper``): a control step
+            whose first physics steps fall in the refined start of any world takes them as
+            substeps in every world (worlds reset out of step with the others, after a
+            divergence, refine their neighbours' steps with theirs).
         random: default seed of the first ``reset()`` without a seed (world i: random + i);
             None draws fresh entropy.
         flat: one flat float64 ``Box`` observation (the keys concatenated) instead of a Dict.
@@ -136,8 +140,9 @@ class SwimVectorEnv(VectorEnv):
         self.control_timestep = float(env.control_timestep())  # s
         self.n_sub_steps = int(round(self.control_timestep / physics.timestep()))
         self.episode_steps = max(1, round(time_limit / self.control_timestep))
+        self.stepper = physics.stepper  # the refined start of every episode
         model = physics.model.ptr
-        nb = physics.kernel.nb
+        nb = physics.config.params.n_modules * physics.config.options.links_per_module + 1
         slide, hinge = joint_addresses(nb - 1, physics.config.options.root)
         self._qidx = np.stack([slide, hinge], axis=1).reshape(-1)
         self._vidx = self._qidx - 1  # as SnakePhysics.joint_velocities (free joint first)
@@ -270,8 +275,7 @@ class SwimVectorEnv(VectorEnv):
         command = self.task.actions.normalized(pressures)
         rate = measures.rate_factors(command - self._last_command)
         self._last_command = command
-        ctrl = np.broadcast_to(pressures.astype(np.float32), (self.n_sub_steps, *pressures.shape))
-        self.batch.advance(ctrl)
+        self._advance(pressures.astype(np.float32), pending)
         state = self._device_state()
         rewards, diverged = self._measure(state, rate)
         self.episode_step += 1
@@ -296,6 +300,24 @@ class SwimVectorEnv(VectorEnv):
         }
         terminated = diverged.copy()
         return self._batched(self._last_obs), rewards, terminated, truncated, info
+
+    def _advance(self, pressures: np.ndarray, pending: np.ndarray) -> None:
+        """One control step of n_sub physics steps, the commands held: the steps that fall in
+        the refined start of any live world (its first ``transient_steps``) as
+        ``transient_substeps`` substeps of dt / n, as ``Stepper.physics_step`` takes them."""
+        n_sub = self.n_sub_steps
+        live = ~pending
+        first = int(self.episode_step[live].min()) * n_sub if live.any() else n_sub * 10**6
+        fine = int(np.clip(self.stepper.transient_steps() - first, 0, n_sub))
+        if fine:
+            n, dt = self.stepper.options.transient_substeps, self.batch.timestep
+            self.batch.set_timestep(dt / n)
+            try:
+                self.batch.advance(np.broadcast_to(pressures, (fine * n, *pressures.shape)))
+            finally:
+                self.batch.set_timestep(dt)
+        if n_sub > fine:
+            self.batch.advance(np.broadcast_to(pressures, (n_sub - fine, *pressures.shape)))
 
     def _pressures(self, actions, skip: np.ndarray) -> np.ndarray:
         """Commanded pressures (num_envs, nu) [bar] of the actions, checked as the task's
@@ -400,8 +422,6 @@ def make_swim_vector_env(
     if water != "native":
         raise ValueError(
             f"the Warp vector env runs water='native' only (got {water!r}): MuJoCo Warp runs "
-            "no Python callbacks or engine plugins"
+            "no passive callbacks, and the law runs as one"
         )
-    if tk.pop("law_path", None) not in (None, "numpy"):
-        raise ValueError("law_path does not apply to the native water of the Warp vector env")
     return SwimVectorEnv(num_envs, flat=flat, **tk, **kwargs)

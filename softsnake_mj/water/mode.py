@@ -11,43 +11,36 @@ if TYPE_CHECKING:
     from ..options import MjcfOptions
 
 # WaterParams.model values the MuJoCo backend runs: the laws sampled on skin points and the
-# slice law "volume" (softsnake_mj.water.volume; "native" approximates it, docs/volume.md).
+# slice law "volume" (its native approximation: docs/volume.md).
 SUPPORTED_LAWS = supported_models(("skin", "hull"))
 BACKEND = "mujoco"
+ACTING = ("law", "native", "none")
 
 
 def acting_water(water: WaterParams, options: MjcfOptions) -> str:
-    """ "points", "native" or "none": how ``water``'s law acts under ``options``.
+    """ "law", "native" or "none": how ``water``'s law acts under ``options``.
 
-    "none" when either says so (no water in the model, whatever the other says); otherwise
-    ``options.water``, MuJoCo's way of running the law. Every MuJoCo path (the builders, the
-    step, ``simulate``, the dm_control physics) asks this function.
+    "none" where ``water.model`` is "none" (no water in the model); otherwise
+    ``options.water``, MuJoCo's way of executing the law. Every MuJoCo path (the builders, the
+    stepper, ``simulate``, the dm_control physics) asks this function.
 
     Raises:
         custom_model.errors.UnsupportedWaterModel (a ValueError): ``water.model`` is not one
             of SUPPORTED_LAWS, with the reference's message (``check_supported``).
+        ValueError: options that contradict the water (both fields named): the "native"
+            water of no law, or native coefficients of the points law for another law.
     """
     check_supported(water.model, BACKEND, SUPPORTED_LAWS)
-    if water.model == "none" or options.water == "none":
+    if options.native is not None and water.model != "points":
+        raise ValueError(
+            "MjcfOptions.native holds the points law's native coefficients, but "
+            f"WaterParams.model={water.model!r}"
+        )
+    if water.model == "none":
+        if options.water == "native":
+            raise ValueError(
+                "MjcfOptions.water='native' approximates a law, but WaterParams.model='none' "
+                "has none (use MjcfOptions(water='law') for no water)"
+            )
         return "none"
     return options.water
-
-
-STEPPABLE_INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler")  # split in two halves
-
-
-def check_integrator(mode: str, options: MjcfOptions) -> None:
-    """Reject an integrator the "points" water cannot run.
-
-    The points law is applied between ``mj_step1`` and ``mj_step2``, a split only MuJoCo's
-    single-stage integrators have: RK4 would silently degrade to Euler there.
-
-    Raises:
-        ValueError: ``mode`` is "points" and ``options.integrator`` is not splittable.
-    """
-    if mode == "points" and options.integrator not in STEPPABLE_INTEGRATORS:
-        raise ValueError(
-            f"MjcfOptions.integrator={options.integrator!r} cannot run the 'points' water (it is "
-            "applied between mj_step1 and mj_step2, which RK4 has not); choose one of "
-            f"{STEPPABLE_INTEGRATORS}, or MjcfOptions.water='native'"
-        )
