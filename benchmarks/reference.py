@@ -31,7 +31,7 @@ import numpy as np
 
 from custom_model import Gait, SnakeParams, SolverOptions, scenarios, simulate
 from custom_model.scenarios import Scenario, gait_scenario
-from custom_model.simulate import ReferenceModel
+from custom_model.reference import ReferenceModel
 
 ROOT = Path(__file__).resolve().parents[1]
 START_SNIPPET = """

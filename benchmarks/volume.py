@@ -41,7 +41,7 @@ import numpy as np  # noqa: E402
 
 from custom_model import scenarios  # noqa: E402
 from custom_model.params import WaterParams  # noqa: E402
-from custom_model.simulate import SolverOptions  # noqa: E402
+from custom_model.solver import SolverOptions  # noqa: E402
 from custom_model.simulate import simulate as simulate_reference  # noqa: E402
 from softsnake_mj import MjcfOptions  # noqa: E402
 from softsnake_mj import simulate as simulate_mujoco  # noqa: E402

@@ -157,6 +157,11 @@ class SnakeModel:
             raise ValueError(f"no native water acts on this model (water {self.water!r})")
         return self.native.forces(self.model, self.data)
 
+    def advance(self, ctrl: np.ndarray, t0: float) -> None:
+        """len(ctrl) physics steps at the model's step from simulated time t0 [s] with the
+        pressures ``ctrl`` (no refined start: :meth:`run_steps` has it)."""
+        self.stepper.advance(self.data, ctrl, t0)
+
     def run_steps(self, ctrl: np.ndarray, first: int) -> None:
         """Steps first .. first + len(ctrl) - 1 with their pressures ``ctrl`` (the refined
         start's with the pressures at the substeps' own times: ``Stepper.run``)."""

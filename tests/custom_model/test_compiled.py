@@ -26,7 +26,8 @@ from custom_model.compiled import (
 )
 from custom_model.errors import SimulationError
 from custom_model.kinematics import closed_form_arc, euler_rotation
-from custom_model.simulate import ReferenceModel, integrate
+from custom_model.reference import ReferenceModel
+from custom_model.simulate import integrate
 
 ROOT = Path(__file__).resolve().parents[2]
 DRY = WaterParams(model="none")

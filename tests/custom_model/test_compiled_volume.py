@@ -17,7 +17,8 @@ from scipy.optimize import brentq
 from custom_model import Gait, Scenario, SnakeParams, SolverOptions, WaterParams, scenarios
 from custom_model.compiled import CompiledModel, integrate_compiled, supported
 from custom_model.errors import SimulationError
-from custom_model.simulate import ReferenceModel, integrate
+from custom_model.reference import ReferenceModel
+from custom_model.simulate import integrate
 
 KERNEL_RTOL = 1e-10  # same terms summed in another order: ~1e-13 is typical
 VOLUME = WaterParams(model="volume")

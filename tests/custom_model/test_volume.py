@@ -15,7 +15,8 @@ from custom_model import scenarios
 from custom_model.dynamics import SnakeDynamics
 from custom_model.hull import HullSlices
 from custom_model.kinematics import SnakeKinematics
-from custom_model.simulate import ReferenceModel, integrate, simulate
+from custom_model.reference import ReferenceModel
+from custom_model.simulate import integrate, simulate
 from custom_model.trajectory import Trajectory
 from custom_model.water.base import WetSamples
 from custom_model.water.volume import VolumeLaw, hull_section

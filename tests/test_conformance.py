@@ -1,0 +1,324 @@
+"""Every implementation of every water law against its numpy oracle: one table, one test.
+
+The numpy laws of ``custom_model.water`` (``PointsLaw``, ``volume_forces`` and
+``volume_derivatives``) are the specification. Each law's formulas are written once, compiled
+(``custom_model.compiled.points_law``, ``.volume_law``), and every path calls that source: the
+reference's kernels on its modal kinematics and MuJoCo's passive callback on the chain. The
+table :data:`IMPLEMENTATIONS` lists each of them with the sampler that feeds it; the test runs
+every row at random states with the body dry, partly wet and fully wet, and compares the forces
+(and, where the implementation has them, their derivatives) with the oracle's at the same
+samples.
+
+Tolerance: ``RTOL`` = 1e-10 relative to the largest entry compared. Each row evaluates the same
+formulas as its oracle in double precision, summed in another order (~1e-13 typical); a wrong
+term or sign differs by O(1).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+import pytest
+
+from custom_model import Gait, Scenario, SnakeParams, WaterParams
+from custom_model.compiled import CompiledModel
+from custom_model.compiled.points_law import points_coeffs, points_force, points_gains
+from custom_model.compiled.volume_law import law_coeffs, slice_derivatives, slice_law
+from custom_model.reference import ReferenceModel
+from custom_model.water import PointsLaw
+from custom_model.water.volume import volume_derivatives, volume_forces
+from softsnake_mj import MjcfOptions
+from softsnake_mj.law import kernel, tables
+from softsnake_mj.simulate import SnakeModel
+
+RTOL = 1e-10
+WETNESS = ("dry", "partly", "fully")
+Pair = tuple[str, np.ndarray, np.ndarray]  # what, implementation, oracle
+
+# Non-default values of every parameter the kernels read.
+ODD_PARAMS = dict(rest_length=0.12, radius=0.015, module_mass=0.13, gravity=9.7)
+POINTS = WaterParams(
+    surface_z=0.01, density=1020.0, drag_coefficient=1.2, point_area=1.5e-4,
+    xi_points_per_module=7, n_sigma=8, support_stiffness=130.0, support_damping=1.5,
+)  # fmt: skip
+VOLUME = WaterParams(
+    model="volume", surface_z=0.01, density=1020.0, hull_radius=0.017, hull_offset=0.006,
+    normal_drag_coefficient=1.4, tangential_drag_coefficient=0.03, heave_damping=35.0,
+    roll_damping=0.02, slices_per_module=7,
+)  # fmt: skip
+WATERS = {"points": POINTS, "volume": VOLUME}
+
+
+def _height(rng: np.random.Generator, water: WaterParams, wetness: str, size: float) -> float:
+    """A height of the body's base: above the water, across the surface, or under it."""
+    return water.surface_z + {
+        "dry": 0.4,
+        "partly": rng.uniform(-0.3, 0.3) * size,
+        "fully": -0.4,
+    }[wetness]
+
+
+# -- the compiled laws themselves -----------------------------------------------------------------
+def compiled_points(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """``points_force`` and ``points_gains`` at points below, across and above the surface."""
+    law = PointsLaw(POINTS)
+    c = points_coeffs(law)
+    n = 40
+    x = rng.normal(scale=0.05, size=(n, 3))
+    x[:, 2] = _height(rng, POINTS, wetness, 0.02) + rng.normal(scale=0.01, size=n)
+    v = rng.normal(scale=0.3, size=(n, 3))
+    v[0] = 0.0  # at rest: the gains' 0/0 branch
+    force = np.zeros((n, 3))
+    dfdx, dfdv = np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
+    wet = x[:, 2] < POINTS.surface_z  # the callers' test: points above feel nothing
+    for i in np.flatnonzero(wet):
+        force[i] = points_force(*c, x[i, 2], *v[i])
+        a, b, cz, kz = points_gains(*c, x[i, 2], *v[i])
+        dfdv[i] = a * np.eye(3) + b * np.outer(v[i], v[i])
+        dfdv[i, 2, 2] += cz
+        dfdx[i, 2, 2] = kz
+    ref = law.forces(x, v)
+    ref_dx, ref_dv = law.derivatives(x, v)
+    return [("force", force, ref.force), ("dF/dx", dfdx, ref_dx), ("dF/dv", dfdv, ref_dv)]
+
+
+def compiled_volume(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """``slice_law`` and ``slice_derivatives`` at slices of every branch of the section."""
+    water, g = VOLUME, 9.7
+    r = water.hull_radius
+    depth = {
+        "dry": np.array([-1.5, -1.0, -1.2]),
+        "partly": np.array([-0.999, -0.6, -1e-9, 0.0, 0.3, 0.999]),
+        "fully": np.array([1.0, 1.5, 3.0]),
+    }[wetness] * r
+    n = depth.size
+    t = rng.normal(size=(n, 3))
+    t /= np.linalg.norm(t, axis=1)[:, None]
+    c = rng.normal(size=(n, 3))
+    c[:, 2] = water.surface_z - depth
+    v, omega = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
+    ds = rng.uniform(0.002, 0.01, n)
+    law = law_coeffs(water, g)
+    f, m = np.empty((n, 3)), np.empty((n, 3))
+    area = np.array([slice_law(law, c, v, t, omega, ds[i], f, m, i) for i in range(n)])
+    ref = volume_forces(c, v, t, omega, ds, water, g)
+    der = volume_derivatives(c, v, t, omega, ds, water, g)
+    out, sec, e, de = np.empty((6, 3, 3)), np.empty(10), np.empty((3, 3)), np.empty((3, 3, 3))
+    got = np.empty((n, 6, 3, 3))
+    for i in range(n):
+        assert slice_derivatives(law, c[i], v[i], t[i], omega[i], ds[i], out, sec, e, de)
+        got[i] = out
+    names = ("dF_dc", "dF_dv", "dF_dt", "dM_dc", "dM_dt", "dM_domega")
+    expected = np.stack([getattr(der, k) for k in names], axis=1)
+    return [
+        ("area", area, ref.area),
+        ("force", f, ref.force),
+        ("moment", m, ref.moment),
+        ("derivatives", got, expected),
+    ]
+
+
+# -- the reference's kernels on its modal kinematics ------------------------------------------------
+def _reference_state(rng: np.random.Generator, s: Scenario, wetness: str) -> np.ndarray:
+    """A moving, bent, tilted state of the base at the wetness' height (the volume law's
+    height is the hull centre's)."""
+    p, w = s.params, s.water
+    size = w.hull_radius if w.model == "volume" else p.radius
+    z = _height(rng, w, wetness, size) - (w.hull_offset if w.model == "volume" else 0.0)
+    q = np.concatenate(
+        [
+            [*(rng.normal(size=2) * 0.1), z],
+            [rng.uniform(-3, 3), rng.uniform(-0.1, 0.1), rng.uniform(-0.3, 0.3)],
+            rng.uniform(-0.6, 0.6, 2 * p.n_modules) * p.free_extension,
+        ]
+    )
+    return np.concatenate([q, rng.normal(size=q.size) * 0.2])
+
+
+def reference_kernels(law: str) -> Callable[[np.random.Generator, str], list[Pair]]:
+    """The compiled right-hand side, Newton matrix and outputs (the law's generalised force,
+    its derivatives' J^T dS J terms, the per-point or per-slice forces) against the numpy
+    ``ReferenceModel`` at states of 1 and 3 modules."""
+
+    def check(rng: np.random.Generator, wetness: str) -> list[Pair]:
+        pairs = []
+        for n in (1, 3):
+            params = SnakeParams(n_modules=n, **ODD_PARAMS)
+            gait = Gait(amplitude=1.0, offset=1.25, omega=1.3, delta=0.7)
+            s = Scenario("conformance", params, WATERS[law], gait, 1.0)
+            ref, comp = ReferenceModel(s), CompiledModel(s)
+            ys = np.array([_reference_state(rng, s, wetness) for _ in range(2)])
+            t = rng.uniform(0, 1, 2)
+            for ti, y in zip(t, ys, strict=True):
+                pairs.append((f"rhs n={n}", comp.rhs(ti, y), ref.rhs(ti, y)))
+                pairs.append((f"jacobian n={n}", comp.jacobian(ti, y), ref.jacobian(ti, y)))
+            a, b = comp.outputs(t, ys), ref.outputs(t, ys)
+            fields = ("skin_force",) if law == "points" else ("slice_force", "slice_moment")
+            pairs += [(f"{k} n={n}", getattr(a, k), getattr(b, k)) for k in fields]
+            if law == "volume":
+                pairs.append((f"area n={n}", a.slice_area, b.slice_area))
+            pairs.append((f"submerged n={n}", a.submerged, b.submerged))
+        return pairs
+
+    return check
+
+
+# -- MuJoCo's passive callback on the chain -------------------------------------------------------
+def _snake(law: str) -> SnakeModel:
+    """A 2-module, 4-link chain at a small step (1e-4 s: the points law's damping never needs
+    the step-aware scaling there, so the callback applies the law as it is)."""
+    params = SnakeParams(n_modules=2, **ODD_PARAMS)
+    s = Scenario("conformance", params, WATERS[law], duration=0.1)
+    return SnakeModel.build(s, MjcfOptions(links_per_module=4, timestep=1e-4))
+
+
+def _mujoco_state(rng: np.random.Generator, snake: SnakeModel, wetness: str) -> None:
+    d, w = snake.data, snake.scenario.water
+    size = w.hull_radius if w.model == "volume" else snake.scenario.params.radius
+    snake.reset()
+    d.qpos[2] = _height(rng, w, wetness, size) - (w.hull_offset if w.model == "volume" else 0)
+    d.qpos[7:] += rng.normal(scale=0.05, size=d.qpos.size - 7)  # bend and stretch the chain
+    d.qvel[:] = rng.normal(scale=0.3, size=d.qvel.size)
+    mujoco.mj_forward(snake.model, d)
+
+
+def _law_qfrc(snake: SnakeModel) -> np.ndarray:
+    """What the callback adds to qfrc_passive at the state: with the tables' law, less with
+    the law switched off (the model's own passive forces)."""
+    m, d = snake.model, snake.data
+    tab = tables.find(m)
+    mujoco.mj_forward(m, d)
+    with_law = d.qfrc_passive.copy()
+    code = tab[tables.S_LAW]
+    tab[tables.S_LAW] = -1.0
+    try:
+        mujoco.mj_forward(m, d)
+        without = d.qfrc_passive.copy()
+    finally:
+        tab[tables.S_LAW] = code
+        mujoco.mj_forward(m, d)
+    return with_law - without
+
+
+def mujoco_points(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """The callback's generalised force against the oracle's point forces at the kernel's skin
+    points (its readout), shared by each ring's two links with the weights (1 - f, f) and
+    mapped by ``mj_applyFT``; and the readout's per-point forces."""
+    snake = _snake("points")
+    m, d = snake.model, snake.data
+    law = PointsLaw(POINTS)
+    pairs = []
+    for _ in range(3):
+        _mujoco_state(rng, snake, wetness)
+        _, x, v = snake.readout.rings(d)
+        oracle = law.forces(x, v)
+        tab = snake.readout.tables
+        body = tab[int(tab[tables.O_BODY]) :][: int(tab[tables.S_NB])].astype(int)
+        ring_k = tab[int(tab[tables.O_RING_K]) :][: int(tab[tables.S_NRING])].astype(int)
+        ring_f = tab[int(tab[tables.O_RING_F]) :][: int(tab[tables.S_NRING])]
+        ns = int(tab[tables.S_NSIGMA])
+        expected = np.zeros(m.nv)
+        for i in range(x.shape[0]):
+            k, f = ring_k[i // ns], ring_f[i // ns]
+            for b, share in ((body[k], 1 - f), (body[k + 1], f)):
+                mujoco.mj_applyFT(m, d, share * oracle.force[i], np.zeros(3), x[i], b, expected)
+        pairs.append(("generalised force", _law_qfrc(snake), expected))
+        force, wet = snake.readout.point_forces(x, v)
+        pairs += [("readout force", force, oracle.force), ("submerged", wet, oracle.submerged)]
+    return pairs
+
+
+def mujoco_volume(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """The callback's slices (its own samples: hull centres, their velocities, tangents,
+    angular velocities, lengths) against the oracle's force, moment and area there."""
+    snake = _snake("volume")
+    d = snake.data
+    pairs = []
+    for _ in range(3):
+        _mujoco_state(rng, snake, wetness)
+        n_s = snake.readout.n_slices
+        sl = np.empty((kernel.N_SLICE_ROWS, n_s, 3))
+        info = np.zeros(2)
+        root = d.subtree_com[snake.readout.root]
+        st = kernel.hull_slices(
+            snake.readout.tables, d.qpos, d.qvel, d.xpos, d.xmat, d.xanchor, d.cvel, root, sl,
+            info,
+        )  # fmt: skip
+        assert st == kernel.OK
+        ds = sl[kernel.SCAL, :, 0]
+        ref = volume_forces(
+            sl[kernel.C], sl[kernel.V], sl[kernel.T], sl[kernel.OMEGA], ds, VOLUME, 9.7
+        )
+        pairs += [
+            ("force", sl[kernel.FORCE], ref.force),
+            ("moment", sl[kernel.MOMENT], ref.moment),
+            ("area", sl[kernel.SCAL, :, 2], ref.area),
+        ]
+    return pairs
+
+
+@dataclass(frozen=True)
+class Implementation:
+    """One row of the table: a law, what implements it (and samples it), and the check that
+    returns its values beside the oracle's."""
+
+    law: str
+    name: str
+    check: Callable[[np.random.Generator, str], list[Pair]]
+
+
+IMPLEMENTATIONS = (
+    Implementation("points", "compiled law (points_law)", compiled_points),
+    Implementation("points", "reference kernels (modal skin rings)", reference_kernels("points")),
+    Implementation("points", "MuJoCo callback (chain skin rings)", mujoco_points),
+    Implementation("volume", "compiled law (volume_law)", compiled_volume),
+    Implementation("volume", "reference kernels (modal hull slices)", reference_kernels("volume")),
+    Implementation("volume", "MuJoCo callback (chain hull slices)", mujoco_volume),
+)
+
+
+def _wetness_seen(pairs: list[Pair], law: str, wetness: str) -> None:
+    """The states are what they claim: nothing wet, some wet, or (nearly) all wet."""
+    wet = [np.asarray(b) for what, _, b in pairs if what.split()[0] in ("submerged", "area")]
+    if not wet:
+        return
+    frac = np.mean(np.concatenate([w.reshape(-1) > 0 for w in wet]))
+    if wetness == "dry":
+        assert frac == 0.0
+    elif wetness == "partly":
+        assert 0.0 < frac < 1.0
+    else:
+        assert frac > 0.9
+
+
+@pytest.mark.parametrize("wetness", WETNESS)
+@pytest.mark.parametrize("impl", IMPLEMENTATIONS, ids=lambda i: f"{i.law}: {i.name}")
+def test_implementation_conforms_to_the_numpy_law(impl: Implementation, wetness: str) -> None:
+    rng = np.random.default_rng(abs(hash((impl.name, wetness))) % 2**32)
+    pairs = impl.check(rng, wetness)
+    _wetness_seen(pairs, impl.law, wetness)
+    for what, got, expected in pairs:
+        got, expected = np.asarray(got), np.asarray(expected)
+        assert got.shape == expected.shape, what
+        if expected.dtype == bool:
+            np.testing.assert_array_equal(got, expected, err_msg=what)
+            continue
+        scale = max(np.abs(expected).max(), 1e-300)
+        err = np.abs(got - expected).max() / scale
+        assert err < RTOL, f"{what}: relative error {err:.2e}"
+
+
+def test_every_law_and_compiled_path_is_in_the_table() -> None:
+    """A law added to WATER_LAWS (but "none") needs its rows here: its compiled law, the
+    reference's kernels and MuJoCo's callback."""
+    from custom_model.water import WATER_LAWS
+
+    laws = {name for name in WATER_LAWS if name != "none"}
+    for law in laws:
+        names = [i.name for i in IMPLEMENTATIONS if i.law == law]
+        assert len(names) == 3, (law, names)
+    assert dataclasses.fields(Implementation)
