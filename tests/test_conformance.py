@@ -33,6 +33,7 @@ from custom_model.water import PointsLaw
 from custom_model.water.volume import volume_derivatives, volume_forces
 from softsnake_mj import MjcfOptions
 from softsnake_mj.law import kernel, tables
+from softsnake_mj.model.root import joint_addresses
 from softsnake_mj.simulate import SnakeModel
 
 RTOL = 1e-10
@@ -92,7 +93,7 @@ def compiled_volume(rng: np.random.Generator, wetness: str) -> list[Pair]:
     r = water.hull_radius
     depth = {
         "dry": np.array([-1.5, -1.0, -1.2]),
-        "partly": np.array([-0.999, -0.6, -1e-9, 0.0, 0.3, 0.999]),
+        "partly": np.array([-1.5, -0.999, -0.6, -1e-9, 0.0, 0.3, 0.999, 1.5]),
         "fully": np.array([1.0, 1.5, 3.0]),
     }[wetness] * r
     n = depth.size
@@ -172,7 +173,8 @@ def _snake(law: str) -> SnakeModel:
     """A 2-module, 4-link chain at a small step (1e-4 s: the points law's damping never needs
     the step-aware scaling there, so the callback applies the law as it is)."""
     params = SnakeParams(n_modules=2, **ODD_PARAMS)
-    s = Scenario("conformance", params, WATERS[law], duration=0.1)
+    gait = Gait.constant((1.5,) * params.n_actuators)
+    s = Scenario("conformance", params, WATERS[law], gait, duration=0.1)
     return SnakeModel.build(s, MjcfOptions(links_per_module=4, timestep=1e-4))
 
 
@@ -181,7 +183,11 @@ def _mujoco_state(rng: np.random.Generator, snake: SnakeModel, wetness: str) -> 
     size = w.hull_radius if w.model == "volume" else snake.scenario.params.radius
     snake.reset()
     d.qpos[2] = _height(rng, w, wetness, size) - (w.hull_offset if w.model == "volume" else 0)
-    d.qpos[7:] += rng.normal(scale=0.05, size=d.qpos.size - 7)  # bend and stretch the chain
+    # bend and stretch the chain: slides of a few mm, hinges of a few degrees
+    o = snake.options
+    slide, hinge = joint_addresses((snake.model.njnt - 1) // 2, o.root)
+    d.qpos[slide] += rng.uniform(-2e-3, 2e-3, size=slide.size)
+    d.qpos[hinge] += rng.uniform(-0.1, 0.1, size=hinge.size)
     d.qvel[:] = rng.normal(scale=0.3, size=d.qvel.size)
     mujoco.mj_forward(snake.model, d)
 
@@ -282,17 +288,22 @@ IMPLEMENTATIONS = (
 
 
 def _wetness_seen(pairs: list[Pair], law: str, wetness: str) -> None:
-    """The states are what they claim: nothing wet, some wet, or (nearly) all wet."""
-    wet = [np.asarray(b) for what, _, b in pairs if what.split()[0] in ("submerged", "area")]
-    if not wet:
-        return
-    frac = np.mean(np.concatenate([w.reshape(-1) > 0 for w in wet]))
-    if wetness == "dry":
-        assert frac == 0.0
-    elif wetness == "partly":
-        assert 0.0 < frac < 1.0
-    else:
-        assert frac > 0.9
+    """The states are what they claim: nothing wet; some points wet or some slices partly
+    wet (0 < A < pi R^2); everything (nearly: a raised point of a bent body) wet."""
+    full = np.pi * VOLUME.hull_radius**2
+    for what, _, b in pairs:
+        kind = what.split()[0]
+        if kind not in ("submerged", "area"):
+            continue
+        b = np.asarray(b, float).reshape(-1)
+        wet = b > 0.0
+        if wetness == "dry":
+            assert not wet.any(), what
+        elif wetness == "partly":
+            inside = (b > 0.0) & (b < full * (1 - 1e-12)) if kind == "area" else np.zeros(1, bool)
+            assert inside.any() or 0.0 < wet.mean() < 1.0, what
+        else:
+            assert wet.mean() > 0.9, what
 
 
 @pytest.mark.parametrize("wetness", WETNESS)

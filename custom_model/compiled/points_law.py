@@ -12,7 +12,9 @@ and, the law being a sum of symmetric rank-one terms, its derivatives are
     dF/dv = a I + b v v^T + c e_z e_z^T,   dF/dx = k e_z e_z^T,
     a = -g |v|,  b = -g / |v| (0 at rest),  c = -c_w and k = -k_w while s > 0 (else 0).
 
-Callers test the point's height against the surface first (points above it feel nothing).
+Callers test the point's height against the surface first (points above it feel nothing). The
+kernels compile with numpy's error model, as every kernel MuJoCo's callback calls (a callback
+cannot raise): the one division, by |v|, is guarded.
 """
 
 from __future__ import annotations
@@ -43,7 +45,7 @@ def points_coeffs(law) -> PointsCoeffs:  # noqa: ANN001 (a PointsLaw)
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def points_force(
     drag_gain: float, stiffness: float, damping: float, surface_z: float, z: float,
     v0: float, v1: float, v2: float,
@@ -56,7 +58,7 @@ def points_force(
     return g * v0, g * v1, g * v2 + max(support, 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def points_gains(
     drag_gain: float, stiffness: float, damping: float, surface_z: float, z: float,
     v0: float, v1: float, v2: float,

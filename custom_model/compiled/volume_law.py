@@ -50,7 +50,7 @@ def law_coeffs(water, gravity: float) -> LawCoeffs:  # noqa: ANN001 (WaterParams
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def law_from(a: np.ndarray, i: int) -> LawCoeffs:
     """The :class:`LawCoeffs` stored from a[i] on (as ``law_coeffs`` orders them): a caller
     that passes one float array instead of the tuple unboxes it faster (MuJoCo's per-step
@@ -58,7 +58,7 @@ def law_from(a: np.ndarray, i: int) -> LawCoeffs:
     return LawCoeffs(a[i], a[i + 1], a[i + 2], a[i + 3], a[i + 4], a[i + 5], a[i + 6], a[i + 7])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def section(d: float, r: float, out: np.ndarray) -> None:
     """``hull_section`` at one depth d [m]: out (10,) = A, w, P, h, w', dA, dw, dP, dh, dw'."""
     dc = min(max(d, -r), r)
@@ -86,7 +86,7 @@ def section(d: float, r: float, out: np.ndarray) -> None:
     out[9] = 0.0 if d >= 0.0 else d_width
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def frame(t: np.ndarray, e: np.ndarray) -> float:
     """e (3, 3) rows: t, b = t x z / |t x z|, u = b x t; returns |t x z| (0: not formed)."""
     norm = math.hypot(t[0], t[1])
@@ -99,7 +99,7 @@ def frame(t: np.ndarray, e: np.ndarray) -> float:
     return norm
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def slice_law(
     law: LawCoeffs, c: np.ndarray, v: np.ndarray, t: np.ndarray, omega: np.ndarray, ds: float,
     f: np.ndarray, m: np.ndarray, i: int,
@@ -150,7 +150,7 @@ def slice_law(
     return area
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _direction_rates(e: np.ndarray, norm: float, de: np.ndarray) -> None:
     """de (3, 3, 3): d e_a / d t for a = t (I), b ((I - b b^T) dn/dt / |t x z|) and
     u (skew(b) - skew(t) db/dt), as ``volume_derivatives`` forms them."""
@@ -177,7 +177,7 @@ def _direction_rates(e: np.ndarray, norm: float, de: np.ndarray) -> None:
     de[2, 2, 1] += b[0]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def slice_derivatives(
     law: LawCoeffs, c: np.ndarray, v: np.ndarray, t: np.ndarray, omega: np.ndarray, ds: float,
     out: np.ndarray, sec: np.ndarray, e: np.ndarray, de: np.ndarray,

@@ -28,7 +28,9 @@ leaves the bound on the explicit damping rate in ``userdata[U_RATE]``; the stepp
 (:mod:`softsnake_mj.stepper`) splits a step whose dt x rate exceeds ``MAX_DAMPING_STEP``, and
 where nothing can split (a Python-free batch) the points law's damping is scaled to that limit.
 A vertical hull slice (the Euler singularity) leaves its status in ``userdata`` and a NaN in
-``qfrc_passive``, so no path can step on silently.
+``qfrc_passive``, so no path can step on silently. The kernels compile with numpy's error model:
+a callback cannot raise, so a division by zero gives inf or NaN, which the stepper reports as a
+divergence with its time.
 """
 
 from __future__ import annotations
@@ -156,19 +158,19 @@ def _i64(typingctx, address):  # noqa: ANN001, ANN202 (numba intrinsic)
 
 
 # -- table access ---------------------------------------------------------------------------------
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _at(tab: np.ndarray, slot: int, j: int) -> float:
     """Entry j of the array whose offset is in header slot ``slot``."""
     return tab[int(tab[slot]) + j]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _id(tab: np.ndarray, slot: int, j: int) -> int:
     return int(tab[int(tab[slot]) + j])
 
 
 # -- skin rings ("points") ------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def ring_frame(
     tab: np.ndarray, i: int, xpos: np.ndarray, xanchor: np.ndarray, xmat: np.ndarray,
     qpos: np.ndarray, cvel: np.ndarray, out: np.ndarray,
@@ -190,7 +192,7 @@ def ring_frame(
         out[9 + j] = (1 - f) * cvel[b0, j] + f * cvel[b1, j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _point(
     tab: np.ndarray, frame: np.ndarray, s: int, com: np.ndarray, x: np.ndarray, v: np.ndarray
 ) -> None:
@@ -205,7 +207,7 @@ def _point(
     v[2] = vb[5] + (vb[0] * a1 - vb[1] * a0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def skin_points(
     tab: np.ndarray, xpos: np.ndarray, xanchor: np.ndarray, xmat: np.ndarray, qpos: np.ndarray,
     cvel: np.ndarray, com: np.ndarray, centre: np.ndarray, pts: np.ndarray, vel: np.ndarray,
@@ -220,7 +222,7 @@ def skin_points(
             _point(tab, frame, s, com, pts[i, s], vel[i, s])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def points_forces(
     tab: np.ndarray, x: np.ndarray, v: np.ndarray, force: np.ndarray, wet: np.ndarray
 ) -> None:
@@ -237,7 +239,7 @@ def points_forces(
             force[i, 0] = force[i, 1] = force[i, 2] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def points_wrenches(
     tab: np.ndarray, xpos: np.ndarray, xanchor: np.ndarray, xmat: np.ndarray,
     qpos: np.ndarray, cvel: np.ndarray, com: np.ndarray, timestep: float, scale_damping: bool,
@@ -300,14 +302,14 @@ def points_wrenches(
 
 
 # -- hull slices ("volume") -----------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _volume_law(tab: np.ndarray) -> LawCoeffs:
     o = int(tab[O_VOLUME]) + V_LAW
     return LawCoeffs(tab[o], tab[o + 1], tab[o + 2], tab[o + 3], tab[o + 4], tab[o + 5],
                      tab[o + 6], tab[o + 7])  # fmt: skip
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def module_lengths(tab: np.ndarray, qpos: np.ndarray, lengths: np.ndarray) -> None:
     """Current module lengths L_j (n,) [m], as ``reference_from_qpos`` reads them: the arc
     through each module's nodes (the sum of chord / sinc(theta / 2) over its steps), or
@@ -332,7 +334,7 @@ def module_lengths(tab: np.ndarray, qpos: np.ndarray, lengths: np.ndarray) -> No
         lengths[j] = tab[vo + V_REST] + acc if fixed else acc
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hull_sample(
     tab: np.ndarray, s: int, qpos: np.ndarray, qvel: np.ndarray, xpos: np.ndarray,
     xmat: np.ndarray, xanchor: np.ndarray, cvel: np.ndarray, com: np.ndarray,
@@ -385,7 +387,7 @@ def hull_sample(
     sl[SCAL, s, 0] = _at(tab, O_SLICE_WEIGHT, s) * lengths[_id(tab, O_SLICE_MODULE, s)]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hull_slices(
     tab: np.ndarray, qpos: np.ndarray, qvel: np.ndarray, xpos: np.ndarray, xmat: np.ndarray,
     xanchor: np.ndarray, cvel: np.ndarray, com: np.ndarray, sl: np.ndarray, info: np.ndarray,
@@ -406,7 +408,7 @@ def hull_slices(
     return OK
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hull_wrenches(tab: np.ndarray, sl: np.ndarray, body: np.ndarray) -> float:
     """The slices' forces (at the hull centres) and moments through the transpose of the
     sampling map: body (nb, 6) = force and moment about the world origin per link. Returns a
@@ -468,7 +470,7 @@ def hull_wrenches(tab: np.ndarray, sl: np.ndarray, body: np.ndarray) -> float:
 
 
 # -- generalised forces ---------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def add_generalised(
     tab: np.ndarray, body: np.ndarray, com: np.ndarray, parent: np.ndarray,
     dof_body: np.ndarray, cdof: np.ndarray, qfrc: np.ndarray, nbody: int,
@@ -495,7 +497,7 @@ def add_generalised(
 
 
 # -- the callback ---------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _tables(m: np.ndarray) -> np.ndarray:
     """The model's law tables (a view of its numeric data), or an empty array."""
     nnum = m[M_NNUM]
@@ -510,7 +512,7 @@ def _tables(m: np.ndarray) -> np.ndarray:
     return np.empty(0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def evaluate(m: np.ndarray, d: np.ndarray, scale_damping: bool) -> None:
     """The law of the model's tables at the state of d (the structs as int64 words): adds its
     generalised forces to qfrc_passive and reports in userdata (``tables.U_*``)."""
@@ -563,7 +565,7 @@ def evaluate(m: np.ndarray, d: np.ndarray, scale_damping: bool) -> None:
     add_generalised(tab, body, com, parent, dof_body, cdof, qfrc, nbody)
 
 
-@cfunc(types.void(types.voidptr, types.voidptr), cache=True)
+@cfunc(types.void(types.voidptr, types.voidptr), cache=True, error_model="numpy")
 def passive(m_ptr, d_ptr):  # noqa: ANN001, ANN201 (a C callback)
     """MuJoCo's ``mjcb_passive``: the law of a model with tables (:func:`evaluate`), the points
     law's damping scaled where a step cannot be split (the stepper splits before it matters)."""
