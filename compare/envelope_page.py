@@ -11,7 +11,7 @@ import dataclasses
 import datetime
 import io
 import json
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -19,10 +19,9 @@ from matplotlib.figure import Figure
 
 from custom_model.atomic_io import json_default, write_atomic
 
-from .backends import MJ_WATERS
-from .envelope import ERRORS, Envelope, run_envelope, select, target
-from .html import esc, figure, fmt, page, table
-from .tradeoff import Point, run_tradeoff
+from .envelope import ERRORS, Envelope, target
+from .html import esc, figure, page, table
+from .tradeoff import Point
 
 JUDGED = ("speed_error", "head_rms", "com_rms")
 SHAPE = ("bend_rms", "extension_rms", "water_fz_rms", "water_fxy_rms")
@@ -253,65 +252,3 @@ def write_report(
         out["tradeoff_png"] = folder / "tradeoff.png"
     write_atomic(out["html"], page("softsnake validation envelope", sections))
     return out
-
-
-def validation_section(
-    *,
-    quick: bool = False,
-    waters: Sequence[str] = MJ_WATERS,
-    log: Callable[[str], None] | None = None,
-) -> tuple[str, dict]:
-    """Run the envelope (and, unless ``quick``, the accuracy-speed configurations) at the
-    default MuJoCo options and return (HTML section, JSON-ready dict): the one call a page
-    such as the paper report adds to include the validation envelope."""
-    env = run_envelope(select(quick=quick), waters, log=log)
-    points = None if quick else run_tradeoff(log=log)
-    html = envelope_section(env) + ("" if points is None else tradeoff_section(points))
-    data = env.to_dict() | {
-        "tradeoff": None if points is None else [dataclasses.asdict(p) for p in points]
-    }
-    return html, data
-
-
-def _cell(value, digits: int = 3) -> str:
-    return "-" if value is None else fmt(value, digits)
-
-
-def markdown(data: dict) -> str:
-    """The summary and per-case tables of an ``envelope.json`` as Markdown (docs)."""
-    out = ["| water | error | worst | median | within target | target |", "|---" * 6 + "|"]
-    for water, s in data["summary"].items():
-        for e in ERRORS:
-            d = s[e]
-            tgt = f"{d['target']:g}" + ("" if d["judged"] else " (paper tol.)")
-            out.append(
-                f"| {water} | {e} | {_cell(d['worst'])} | {_cell(d['median'])} | "
-                f"{d['within']}/{d['of']} | {tgt} |"
-            )
-        out.append(f"| {water} | **cases passing** | | | **{s['passed']}/{s['cases']}** | |")
-    cols = ("speed_error", "head_rms", "com_rms", "bend_rms", "extension_rms", "water_fz_rms")
-    out += ["", "| case | water | " + " | ".join(cols) + " | x real time | verdict |"]
-    out.append("|---" * (len(cols) + 4) + "|")
-    for r in data["rows"]:
-        vals = " | ".join(_cell(r["errors"][e]) for e in cols)
-        verdict = "PASS" if r["passed"] else "FAIL"
-        out.append(
-            f"| {r['case']} | {r['water']} | {vals} | {_cell(r['realtime_factor'], 3)} | "
-            f"{verdict} |"
-        )
-    return "\n".join(out) + "\n"
-
-
-def tradeoff_markdown(points: Sequence[dict]) -> str:
-    """The accuracy-speed points of an ``envelope.json`` as a Markdown table (docs)."""
-    out = [
-        "| configuration | gait | speed error | head RMS [L] | x real time | step [s] |",
-        "|---" * 6 + "|",
-    ]
-    for p in points:
-        rtf = p["failure"] or _cell(p["realtime_factor"])
-        out.append(
-            f"| {p['config']} | {p['gait']} | {_cell(p['speed_error'])} | "
-            f"{_cell(p['head_rms'])} | {rtf} | {_cell(p['timestep'], 4)} |"
-        )
-    return "\n".join(out) + "\n"

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -13,7 +14,7 @@ from .dynamics import SnakeDynamics
 from .errors import KinematicsError, SimulationError
 from .progress import SimulationProgress
 from .scenarios import Scenario
-from .solver import Solution, SolverOptions
+from .solver import SolverOptions
 from .stats import ReferenceStats, realtime_factor
 from .trajectory import Trajectory, output_times
 
@@ -144,6 +145,16 @@ class ReferenceModel:
 
     def _commands(self, t: np.ndarray) -> np.ndarray:
         return np.array([self.pressures(float(ti)) for ti in t])
+
+
+@dataclass
+class Solution:
+    """The raw integration: sample times, states y = [Q, Q'] (T, 2N) and solver statistics."""
+
+    t: np.ndarray
+    y: np.ndarray
+    stats: ReferenceStats
+    model: ReferenceModel
 
 
 def _check_solution(sol, method: str) -> None:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from .reference import integrate_numpy
+from .reference import Solution, integrate_numpy
 from .scenarios import Scenario
-from .solver import Solution, SolverOptions
+from .solver import SolverOptions
 from .trajectory import Trajectory
 
 

@@ -1,19 +1,12 @@
-"""The reference integrator's options and its raw result (no solver imported here)."""
+"""The reference integrator's options (no solver imported here)."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
-
-import numpy as np
 
 from .dynamics import DEFAULT_QUADRATURE
 from .kinematics import DEFAULT_SERIES_TERMS
-from .stats import ReferenceStats
-
-if TYPE_CHECKING:
-    from .reference import ReferenceModel
 
 METHODS = ("BDF", "Radau", "LSODA")
 # SolverOptions.path: "auto" the compiled kernels where they run the scenario, else the numpy
@@ -85,13 +78,3 @@ class SolverOptions:
                 "SolverOptions.path='compiled' has the analytic Jacobian only, got "
                 "SolverOptions.analytic_jacobian=False (use path='numpy' or 'auto')"
             )
-
-
-@dataclass
-class Solution:
-    """The raw integration: sample times, states y = [Q, Q'] (T, 2N) and solver statistics."""
-
-    t: np.ndarray
-    y: np.ndarray
-    stats: ReferenceStats
-    model: ReferenceModel

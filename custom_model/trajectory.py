@@ -11,16 +11,13 @@ from typing import Any
 
 import numpy as np
 
-# share_like_open and json_default live in .atomic_io; they stay importable from here.
-from .atomic_io import atomic_open, json_default, share_like_open
+from .atomic_io import atomic_open, json_default
 
 __all__ = [
     "ARRAY_FIELDS",
     "Swim",
     "Trajectory",
-    "json_default",
     "output_times",
-    "share_like_open",
     "speed_window",
     "swimming",
     "value_at",
@@ -231,10 +228,8 @@ def value_at(t: np.ndarray, values: np.ndarray, time: float) -> np.ndarray:
     ts = t[idx]
     out = np.zeros(np.shape(values)[1:])
     for a, i in enumerate(idx):
-        w = 1.0
-        for b, k in enumerate(idx):
-            if b != a:
-                w *= (time - ts[b]) / (ts[a] - ts[b])
+        others = np.delete(ts, a)
+        w = float(np.prod((time - others) / (ts[a] - others)))
         out = out + w * values[i]
     return out
 

@@ -234,13 +234,3 @@ def build_report(rows: list[SweepRow], title: str = "softsnake gait sweep") -> s
 def write_report(folder: str | os.PathLike, title: str = "softsnake gait sweep") -> Path:
     """Write ``folder/index.html`` from ``folder/results.jsonl``."""
     return write_atomic(Path(folder) / "index.html", build_report(read_rows(folder), title))
-
-
-def save_speed_vs_delta(rows: list[SweepRow], path: str | os.PathLike) -> Path | None:
-    """The speed-against-delta figure as a PNG file (for the docs)."""
-    fig = speed_vs_delta_figure([r for r in rows if r.ok])
-    if fig is None:
-        return None
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return Path(path)

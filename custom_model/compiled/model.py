@@ -19,9 +19,9 @@ from ..conventions import bend_extension, wave_phases, wave_pressures
 from ..errors import SimulationError
 from ..kinematics import MAX_BEND, series_coefficients, split_global_xi
 from ..progress import SimulationProgress
-from ..reference import ReferenceModel
+from ..reference import ReferenceModel, Solution
 from ..scenarios import Scenario
-from ..solver import Solution, SolverOptions
+from ..solver import SolverOptions
 from ..stats import ReferenceStats, realtime_factor
 from ..trajectory import Trajectory, output_times
 from ..water.registry import WATER_LAWS

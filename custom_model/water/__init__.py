@@ -6,8 +6,8 @@
   the hull slices' law of SPEC 4b, ``VolumeLaw``.
 - :mod:`.registry`: ``WATER_LAWS``, ``make_water_law``, ``check_supported``.
 
-``make_water_model``, ``PointsWater`` and ``WaterModel`` are the names of before the registry
-(kept as aliases).
+These numpy laws are the specification and the test oracle; their one compiled form each is
+``custom_model.compiled.points_law`` and ``.volume_law``.
 """
 
 from __future__ import annotations
@@ -26,29 +26,21 @@ from .registry import (
 )
 from .volume import VolumeLaw
 
-# Names of before the registry.
-PointsWater = PointsLaw
-WaterModel = WaterLaw
-make_water_model = make_water_law
-
 __all__ = [
     "SAMPLE_KINDS",
     "WATER_LAWS",
     "NoWater",
     "PointForces",
     "PointsLaw",
-    "PointsWater",
     "VolumeLaw",
     "SliceForces",
     "SliceWaterLaw",
     "UnsupportedWaterModel",
     "WaterLaw",
     "WaterLawInfo",
-    "WaterModel",
     "WetSamples",
     "check_supported",
     "make_water_law",
-    "make_water_model",
     "supported_models",
     "unsupported_message",
 ]
