@@ -21,6 +21,8 @@ WATERS = ("law", "native")
 WATER_ALIASES = {"points": "law"}  # the name the law water had, still accepted (a warning)
 INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler", "RK4")
 SPLITTABLE_INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler")  # mj_step1 / mj_step2
+IMPLICIT_TENDON_DAMPING = ("implicitfast", "implicit", "discrete")
+EXPLICIT_TENDON_DAMPING = ("Euler", "RK4")
 ACTUATIONS = ("spatial", "fixed")
 ROOTS = ("tail", "middle")
 LINKS_RANGE = (2, 32)
@@ -61,9 +63,10 @@ class MjcfOptions:
             actuator damping is joint damping, which Euler treats implicitly, and the water's
             drag stays explicit and cheap). "implicitfast" treats tendon damping implicitly
             too (needed with spatial actuators: explicit, they diverge within milliseconds
-            at eta = 90 N s/m). "RK4" runs the "native" water only: a law step is split
-            where its explicit damping needs it (``softsnake_mj.stepper``), which takes
-            MuJoCo's two halves of a step, and RK4 has none.
+            at eta = 90 N s/m, so "spatial" with "Euler" or "RK4" is an error). "RK4"
+            treats every damping explicitly (its derived step is small) and takes whole
+            steps only: a law step is not split there (the law's kernel scales its
+            explicit damping instead, as in a batch; ``softsnake_mj.stepper``).
         native: the "native" water's MuJoCo coefficients of the points law; None derives
             them from ``WaterParams`` (:func:`softsnake_mj.water.native_coefficients`),
             otherwise these values are used as given (the hook the cross-validation fits
@@ -212,12 +215,12 @@ class MjcfOptions:
                     "MjcfOptions.native (coefficients) has no effect with "
                     f"MjcfOptions.water={self.water!r}; it sets the 'native' water's"
                 )
-        if self.water == "law" and self.integrator not in SPLITTABLE_INTEGRATORS:
+        if self.actuation == "spatial" and self.integrator in EXPLICIT_TENDON_DAMPING:
             raise ValueError(
-                f"MjcfOptions.integrator={self.integrator!r} cannot run "
-                f"MjcfOptions.water='law' (a law step is split where its explicit damping "
-                f"needs it, which takes MuJoCo's two halves of a step); choose one of "
-                f"{SPLITTABLE_INTEGRATORS}, or water='native'"
+                f"MjcfOptions.actuation='spatial' puts the actuators' damping on tendons, "
+                f"which MjcfOptions.integrator={self.integrator!r} treats explicitly (at "
+                "eta = 90 N s/m the chain diverges within milliseconds); choose one of "
+                f"{IMPLICIT_TENDON_DAMPING}, or actuation='fixed'"
             )
 
     @property

@@ -29,10 +29,9 @@ import numpy as np
 from custom_model.errors import SimulationError
 
 from .law.tables import MAX_DAMPING_STEP, U_INDEX, U_RATE, U_STATUS, U_VALUE
-from .options import MjcfOptions
+from .options import SPLITTABLE_INTEGRATORS, MjcfOptions
 
 MAX_SPEED = 100.0  # m/s or rad/s: any generalised velocity beyond this is divergence
-SPLITTABLE_INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler")  # mj_step1 / mj_step2
 _BAD = (
     mujoco.mjtWarning.mjWARN_BADQACC,
     mujoco.mjtWarning.mjWARN_BADQVEL,

@@ -169,7 +169,10 @@ def _split_terms(
     implicit_d = options.integrator in ("implicitfast", "implicit", "discrete")
     implicit_k = options.integrator == "discrete"
     d_i, d_e = (d_t, zero.copy()) if implicit_d else (zero.copy(), d_t.copy())
-    d_i = d_i + np.diag(model.dof_damping)  # joint damping: implicit under every integrator
+    if options.integrator == "RK4":  # RK4: every damping explicit, joint damping too
+        d_e = d_e + np.diag(model.dof_damping)
+    else:  # joint damping: implicit under MuJoCo's Euler and the implicit integrators
+        d_i = d_i + np.diag(model.dof_damping)
     k_i, k_e = (k_t, zero.copy()) if implicit_k else (zero.copy(), k_t.copy())
     k_s, d_s = _support(model, data, params, water, options)
     # The points law is an external force: explicit everywhere. The native support's
