@@ -1,10 +1,11 @@
-# Set-up and the two entry points. Both create .venv on first use and install the project into it.
+# Set-up and the entry points. Each creates .venv on first use and installs the project into it.
 PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+JOBS ?= 2
 
-.PHONY: demo test lint format bench clean
+.PHONY: demo test check lint format bench clean
 
 $(STAMP): pyproject.toml
 	test -d $(VENV) || $(PY) -m venv $(VENV)
@@ -16,10 +17,13 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/softsnake paper --out out/
 
-test: $(STAMP)
-	$(BIN)/ruff check .
-	$(BIN)/ruff format --check .
-	$(BIN)/python -m pytest -q
+# Everything: lint, then every test on $(JOBS) cores (CI runs this).
+test: lint
+	$(BIN)/python -m pytest -q -n $(JOBS)
+
+# The edit loop: lint and the fast tier (tests not marked slow), on $(JOBS) cores.
+check: lint
+	$(BIN)/python -m pytest -q -n $(JOBS) -m "not slow"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -26,9 +26,9 @@ import numpy as np
 from scipy.optimize import minimize
 from tqdm import tqdm
 
+from custom_model.errors import SimulationError
 from custom_model.progress import is_terminal
 from custom_model.scenarios import Scenario
-from custom_model.errors import SimulationError
 from custom_model.trajectory import Trajectory
 from softsnake_mj.options import MjcfOptions
 from softsnake_mj.water import NativeCoefficients, native_coefficients

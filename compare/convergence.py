@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from custom_model.errors import SimulationError
 from custom_model.progress import is_terminal
 from custom_model.scenarios import Scenario
-from custom_model.errors import SimulationError
 from custom_model.trajectory import Trajectory
 from softsnake_mj.options import MjcfOptions
 

@@ -4,9 +4,9 @@ A deviation names a water mode (``Report.mode``), a scenario and the metrics tha
 physics cannot meet there, with the measured cause. A report that fails *only* those metrics is
 shown as DEVIATION (the report and the page say which metrics and why) instead of FAIL; any
 other failing metric still fails it, and the metrics keep their tolerances and verdicts. Nothing
-here moves a tolerance: it records what issue 12 allows for the native drop ("a measured,
-documented deviation that the report shows as such") and issue 13 asks of the volume law's
-native variant ("its deviations measured and written down").
+here moves a tolerance: it records, measured, where a native water departs from the law by
+design (a native drop's splash, the native volume variant's gait 2), so that the report shows
+it as such.
 """
 
 from __future__ import annotations

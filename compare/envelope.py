@@ -1,6 +1,7 @@
-"""The validation envelope of issue 12: named scenarios well beyond the paper's three studies.
+"""The validation envelope: named scenarios well beyond the paper's three studies.
 
-Each :class:`Case` is a name, a group (the dimension of the issue it probes) and a builder of
+Each :class:`Case` is a name, a group (the dimension of the parameter space it probes) and a
+builder of
 the :class:`~custom_model.scenarios.Scenario` both backends run. The envelope spans module
 counts 1-6, stiffness and damping x0.5 / x2, drag C_D and the support k_w, c_w x0.5 / x2,
 omega 0.25-2 rad/s, delta 0-pi, stepped and faded-in starts (``Gait.ramp_time``), smooth random

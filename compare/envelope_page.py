@@ -164,7 +164,7 @@ def envelope_section(env: Envelope) -> str:
         [
             f"<h2>Validation envelope {verdict}</h2>",
             f"<p>{esc(head)}. A case passes when its speed error and head and CoM path RMS meet "
-            "the targets of <code>compare.tolerances.ENVELOPE_TARGETS</code> (issue 12); the "
+            "the targets of <code>compare.tolerances.ENVELOPE_TARGETS</code>; the "
             "shape and force errors are shown against the paper job's tolerances.</p>",
             f'<p class="note">MuJoCo options (the defaults when it ran): {opts}</p>',
             table(

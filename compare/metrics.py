@@ -283,7 +283,7 @@ def speed_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[M
 
 
 def speed_metric_name(scenario: Scenario) -> str:
-    """The speed ratio's metric: "speed_ratio_volume" (issue 13's 10 %) under the volume law."""
+    """The speed ratio's metric: "speed_ratio_volume" (10 %) under the volume law."""
     return "speed_ratio_volume" if scenario.water.model == "volume" else "speed_ratio"
 
 

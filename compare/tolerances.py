@@ -125,8 +125,8 @@ TOLERANCES: dict[str, Tolerance] = {
     "equilibrium_depth_volume": Tolerance(
         0.0,
         0.21e-3,
-        "|difference| of the floating base height [m] (drop, volume law): issue 13 asks MuJoCo "
-        "to float at the law's depth within 1 % of the draft R + d = 20.96 mm.",
+        "|difference| of the floating base height [m] (drop, volume law): MuJoCo floats at the "
+        "law's depth within 1 % of the draft R + d = 20.96 mm.",
     ),
     # -- swimming --------------------------------------------------------------------------------
     "speed_ratio": Tolerance(
@@ -139,7 +139,7 @@ TOLERANCES: dict[str, Tolerance] = {
     "speed_ratio_volume": Tolerance(
         0.9,
         1.1,
-        "MuJoCo speed / reference speed under the volume law: issue 13 asks 10 %. Tighter "
+        "MuJoCo speed / reference speed under the volume law: 10 %. Tighter "
         "than speed_ratio because the volume law's anisotropic drag pushes the body 4 to 7 "
         "times harder than the points law's isotropic drag, so speed is less of a small "
         "difference of large forces.",
@@ -159,9 +159,9 @@ TOLERANCES: dict[str, Tolerance] = {
 }
 
 
-# -- the validation envelope (issue 12, ``compare.envelope``) -----------------------------------
-# Per MuJoCo water mode, the targets every envelope case must meet. They are the issue's "must
-# show" values, fixed before the envelope was run: the default path ("law": the law itself at
+# -- the validation envelope (``compare.envelope``) ----------------------------------------------
+# Per MuJoCo water, the targets every envelope case must meet, fixed before the envelope was
+# run: the default path ("law": the law itself at
 # every step) differs from the reference only by discretisation (chain, step), so it is held to
 # what the paper's gaits need to be told apart; "native" (MuJoCo's built-ins, lumped per link, no
 # free surface) is a model approximation and gets twice the path room.
@@ -171,19 +171,19 @@ ENVELOPE_TARGETS: dict[str, dict[str, Tolerance]] = {
             0.0,
             0.05,
             "|v_mujoco - v_reference| / max(v_reference, floor) over the last two periods: 5 %. "
-            "Speed is a small difference of large drag forces (issue 12); 5 % keeps the ranking "
+            "Speed is a small difference of large drag forces; 5 % keeps the ranking "
             "of gaits whose speeds differ by 10 % and more, what a gait search on MuJoCo needs.",
         ),
         "head_rms": Tolerance(
             0.0,
             0.03,
             "RMS head distance / L: 0.03 L = 13.5 mm, a fifth of what a wave gait swims in "
-            "three periods (~0.15 L): a swim that agrees in direction and amount (issue 12).",
+            "three periods (~0.15 L): a swim that agrees in direction and amount.",
         ),
         "com_rms": Tolerance(
             0.0,
             0.03,
-            "RMS centre-of-mass distance / L: 0.03 L, as head_rms (issue 12); the CoM carries no "
+            "RMS centre-of-mass distance / L: 0.03 L, as head_rms; the CoM carries no "
             "bending oscillation, so it is the cleaner measure of swim and fall.",
         ),
     },
@@ -192,15 +192,15 @@ ENVELOPE_TARGETS: dict[str, dict[str, Tolerance]] = {
             0.0,
             0.10,
             "Speed error as for the points path, 10 %: native lumps the law (one drag needle "
-            "per link, two support actuators per two links) and has no free surface (issue 12).",
+            "per link, two support actuators per two links) and has no free surface.",
         ),
         "head_rms": Tolerance(
-            0.0, 0.05, "RMS head distance / L: 0.05 L, the paper job's head_rms (issue 12)."
+            0.0, 0.05, "RMS head distance / L: 0.05 L, the paper job's head_rms."
         ),
         "com_rms": Tolerance(
             0.0,
             0.05,
-            "RMS CoM distance / L: 0.05 L (issue 12), the lumped water's room, as head_rms.",
+            "RMS CoM distance / L: 0.05 L, the lumped water's room, as head_rms.",
         ),
     },
 }

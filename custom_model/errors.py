@@ -23,7 +23,7 @@ class UnsupportedWaterModel(ValueError, NotImplementedError):
     """A backend cannot run the water law ``WaterParams.model`` names.
 
     A ``ValueError`` (the parameter is invalid for this backend) that is also a
-    ``NotImplementedError`` (what the reference raised before the law registry existed).
+    ``NotImplementedError`` (the law is not implemented there).
     ``model`` and ``backend`` are the names involved; the message is the same on every backend
     (see :func:`custom_model.water.check_supported`).
     """

@@ -118,8 +118,13 @@ WATER_MODELS = ("points", "none", "volume")
 LAW_FIELDS: dict[str, tuple[str, ...]] = {
     "points": ("drag_coefficient", "point_area", "support_stiffness", "support_damping"),
     "volume": (
-        "hull_radius", "hull_offset", "normal_drag_coefficient", "tangential_drag_coefficient",
-        "heave_damping", "roll_damping", "slices_per_module",
+        "hull_radius",
+        "hull_offset",
+        "normal_drag_coefficient",
+        "tangential_drag_coefficient",
+        "heave_damping",
+        "roll_damping",
+        "slices_per_module",
     ),  # fmt: skip
     "none": (),
 }

@@ -31,8 +31,8 @@ class SweepConfig:
             MuJoCo's own approximation of the law: the cheapest step).
         output_rate: samples per second [Hz] the measures are taken from (SPEC: 30).
         law: the water law of every gait on the backend (``WaterParams.model``: "points", the
-            paper's, or "volume", SPEC 4b); part of a row's identity except under "points",
-            so that the rows of results folders written before the law existed keep their keys.
+            paper's, or "volume", SPEC 4b); part of a row's identity except under "points"
+            (the paper's law, the rows' keys without it).
     """
 
     backend: str = "mujoco"

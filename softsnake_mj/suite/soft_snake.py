@@ -12,7 +12,7 @@ Tasks (``TASKS``; derivations and measured figures in ``docs/suite.md``):
         body lengths per second through the same tolerance; times the pressure-rate factor.
 
 Why these rewards (measured, ``docs/suite.md``): an instantaneous speed, clipped at 0, pays
-any wiggle, and a uniformly random policy earned 60 % of the old ``swim`` maximum; averaged,
+any wiggle (a uniformly random policy earns 60 % of such a ``swim``'s maximum); averaged,
 oscillations cancel. The rate factor 1 - mean(|u_t - u_(t-1)|) / 2 (u the normalised
 commands) costs a random policy a third and a 15 Hz bang-bang command everything: the jerky
 actuation that swam 90 times gait 1 is not what the real actuators can do. The targets come from
@@ -101,7 +101,8 @@ DEFAULT_HEADING_RANGE = math.pi / 6  # rad, swim's direction offset from the ini
 DEFAULT_TARGET_DISTANCE = (0.1, 0.3)  # m from the initial head
 LAWS = ("points", "volume")  # WaterParams.model values the tasks swim in
 WATERS = ("law", "native")  # MjcfOptions.water
-WATER_ALIASES = {"points": ("points", "law"), "volume": ("volume", "law")}  # the old words
+# Deprecated single words: water="points" or "volume" named the law executed at every step.
+WATER_ALIASES = {"points": ("points", "law"), "volume": ("volume", "law")}
 
 
 def start_qpos(physics: SnakePhysics, q: np.ndarray) -> np.ndarray:
@@ -349,8 +350,8 @@ def _environment(
 
 
 def law_and_water(law: str, water: str) -> tuple[str, str]:
-    """The task's (law, water), the old single words accepted: ``water="points"`` or
-    ``"volume"`` named the law executed at every step (a DeprecationWarning).
+    """The task's (law, water); the deprecated single words ``water="points"`` or
+    ``"volume"`` (the law executed at every step) are accepted with a DeprecationWarning.
 
     Raises:
         ValueError: an unknown law or water, or an old word beside a law that contradicts it.
