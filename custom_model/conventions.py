@@ -5,8 +5,9 @@
   :func:`actuator_lengths`).
 - The base's Euler angles Z-Y-X (alpha, beta, gamma) have the angular velocity
   omega = E(alpha, beta) (alpha', beta', gamma') in world axes (:func:`euler_rate_matrix`).
-- The serpentine wave of SPEC 5, P_jk(t) = offset + amplitude sin(omega t + (k-1) pi +
-  (j-1) delta), optionally faded in over ``ramp_time`` (:func:`wave_pressures`).
+- The wave of SPEC 5, P_jk(t) = offset + amplitude sin(omega t + (k-1) phi_a +
+  (j-1) delta), phi_a the phase between a module's two actuators (pi: the serpentine wave
+  bends; 0: an extension wave), optionally faded in over ``ramp_time`` (:func:`wave_pressures`).
 
 No solver or scipy import: ``softsnake_mj`` and the compiled reference use these too.
 """
@@ -54,11 +55,12 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
 
 
-def wave_phases(n_modules: int, delta: float) -> np.ndarray:
-    """Phases (k-1) pi + (j-1) delta of P11, P12, P21, ... (2n,) [rad]."""
+def wave_phases(n_modules: int, delta: float, actuator_phase: float = math.pi) -> np.ndarray:
+    """Phases (k-1) phi_a + (j-1) delta of P11, P12, P21, ... (2n,) [rad] (phi_a the
+    ``actuator_phase``, pi by default: the paper's antagonistic pair)."""
     j = np.repeat(np.arange(n_modules), 2)
     k = np.tile(np.arange(2), n_modules)
-    return k * math.pi + j * delta
+    return k * actuator_phase + j * delta
 
 
 def ramp_envelope(times: ArrayLike, ramp_time: float) -> np.ndarray:
@@ -83,16 +85,19 @@ def wave_pressures(
     omega: float,
     delta: float,
     ramp_time: float = 0.0,
+    actuator_phase: float = math.pi,
 ) -> np.ndarray:
-    """The serpentine wave of SPEC 5 [bar] at ``times`` [s]: shape ``(*times.shape, 2n)``.
+    """The wave of SPEC 5 [bar] at ``times`` [s]: shape ``(*times.shape, 2n)``.
 
-    P_jk(t) = offset + e(t) amplitude sin(omega t + (k-1) pi + (j-1) delta), j the module
-    from the tail, k = 1, 2 the actuator, e the C1 fade-in of :func:`ramp_envelope` over
-    ``ramp_time`` [s] (0: none, the paper's step start). Amplitude and offset in bar, omega
-    in rad/s, delta in rad. No range check here (``Gait`` checks its bounds).
+    P_jk(t) = offset + e(t) amplitude sin(omega t + (k-1) phi_a + (j-1) delta), j the module
+    from the tail, k = 1, 2 the actuator, phi_a = ``actuator_phase`` (pi: the serpentine
+    wave; 0: both actuators in phase, an extension wave), e the C1 fade-in of
+    :func:`ramp_envelope` over ``ramp_time`` [s] (0: none, the paper's step start). Amplitude
+    and offset in bar, omega in rad/s, delta and phi_a in rad. No range check here (``Gait``
+    checks its bounds).
     """
     t = np.asarray(times, float)
-    phase = omega * t[..., None] + wave_phases(n_modules, delta)
+    phase = omega * t[..., None] + wave_phases(n_modules, delta, actuator_phase)
     wave = amplitude * np.sin(phase)
     if ramp_time > 0.0:
         wave = ramp_envelope(t, ramp_time)[..., None] * wave

@@ -19,9 +19,11 @@ class Gait:
     """Actuator pressures as a function of time.
 
     The default is the paper's serpentine wave
-    ``P_jk(t) = offset + amplitude * sin(omega t + (k-1) pi + (j-1) delta)``
+    ``P_jk(t) = offset + amplitude * sin(omega t + (k-1) actuator_phase + (j-1) delta)``
     (j the module from the tail, k = 1, 2 the actuator), whose defaults are the paper's
-    A = 1.5 bar, omega = 0.5 rad/s. With ``ramp_time`` T > 0 the wave fades in from the mean
+    A = 1.5 bar, omega = 0.5 rad/s, actuator_phase = pi (the two actuators antagonistic: each
+    module bends; 0 puts them in phase: each module stretches, an extension wave for
+    rectilinear crawling, SPEC 5). With ``ramp_time`` T > 0 the wave fades in from the mean
     pressure with a C1 envelope over [0, T] (see
     :func:`custom_model.conventions.wave_pressures`). ``Gait.constant(p)`` holds fixed pressures and
     ``Gait.from_function(f)`` takes any ``f(t) -> 2n pressures``. Pressures are checked
@@ -36,6 +38,8 @@ class Gait:
         function: optional ``f(t)`` returning the 2n pressures [bar]; overrides the wave.
         constant_pressures: optional fixed pressures [bar]; overrides the wave.
         ramp_time: fade-in time T of the wave [s] (0: the paper's step start).
+        actuator_phase: phase between a module's two actuators [rad] (pi: bending, the
+            paper's; 0: extension).
     """
 
     amplitude: float = 1.5
@@ -46,9 +50,11 @@ class Gait:
     function: PressureFunction | None = field(default=None, compare=False)
     constant_pressures: tuple[float, ...] | None = None
     ramp_time: float = 0.0
+    actuator_phase: float = math.pi
 
     def __post_init__(self) -> None:
         check_range("Gait", "ramp_time", self.ramp_time, 0.0, 1e5)
+        check_range("Gait", "actuator_phase", self.actuator_phase, -100.0, 100.0)
         check_range("Gait", "amplitude", self.amplitude, 0.0, 100.0)
         check_range("Gait", "offset", self.offset, 0.0, 100.0)
         check_range("Gait", "omega", self.omega, 0.0, 1e4)
@@ -111,10 +117,30 @@ class Gait:
             lo, hi = self.offset - self.amplitude, self.offset + self.amplitude
             if lo < -1e-12 or hi > max_pressure + 1e-12:
                 self.validate(n_modules, max_pressure, 0.0)
-            return wave_pressures(
-                t, n_modules, self.amplitude, self.offset, self.omega, self.delta, self.ramp_time
-            )
+            return self.wave(t, n_modules)
         return self._checked(p, n_modules, max_pressure, t)
+
+    def wave(self, times: np.ndarray | float, n_modules: int) -> np.ndarray:
+        """The wave's pressures [bar] at ``times`` [s], vectorised (``(*times.shape, 2n)``;
+        no range check: :meth:`sampled` checks)."""
+        return wave_pressures(
+            times, n_modules, self.amplitude, self.offset, self.omega, self.delta,
+            self.ramp_time, self.actuator_phase,
+        )  # fmt: skip
+
+    def sampled(
+        self, times: np.ndarray, n_modules: int, max_pressure: float, duration: float
+    ) -> np.ndarray:
+        """The 2n pressures [bar] at each of ``times`` [s] (len(times), 2n), checked against
+        [0, max_pressure] as a run over [0, duration] [s] is: the one rule both backends sample
+        a gait's commands by (a wave vectorised, fixed pressures tiled, a function called)."""
+        times = np.asarray(times, float)
+        if self.constant_pressures is not None:
+            return np.tile(self.pressures(0.0, n_modules, max_pressure), (len(times), 1))
+        if self.is_wave:
+            self.validate(n_modules, max_pressure, duration)
+            return self.wave(times, n_modules)
+        return np.array([self.pressures(float(t), n_modules, max_pressure) for t in times])
 
     def pressure_bounds(self) -> tuple[float, float]:
         """Smallest and largest pressure the wave reaches [bar] (wave and constant gaits)."""

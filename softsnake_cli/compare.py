@@ -16,7 +16,7 @@ DESCRIPTIONS = {
     "trajectories, water forces and swimming speed against each other and write "
     "DIR/report.json and DIR/index.html.",
     "paper": "Run drop, gait 1 and gait 2 on the reference model and on MuJoCo "
-    "(points and native water), the convergence study, the native calibration and the "
+    "(the law and the native water), the convergence study, the native calibration and the "
     "videos; write the report and the trajectories under --out. --law volume runs them "
     "under the volume water law (SPEC 4b) instead (no native calibration).",
 }

@@ -2,7 +2,9 @@
 
 model/     the MJCF generator by concern (geometry, coordinates, timestep, builders,
            scene, compile_model)
-water/     how the reference's water law acts on the chain ("points", "native", "none")
+law/       the water law inside every MuJoCo step: the compiled passive callback, its tables
+water/     which water acts ("law", "native", "none") and MuJoCo's native approximation
+stepper    the one stepper of every path: the refined start, the split
 simulate   simulate(scenario, options) -> Trajectory
 physics    the dm_control Physics; suite/: the dm_control tasks; gym: Gymnasium envs
 render     off-screen videos; gl: the one place MUJOCO_GL is chosen

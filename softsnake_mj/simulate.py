@@ -9,7 +9,7 @@ from dataclasses import dataclass, replace
 import mujoco
 import numpy as np
 
-from custom_model.conventions import actuator_lengths, bend_extension, wave_pressures
+from custom_model.conventions import actuator_lengths, bend_extension
 from custom_model.progress import SimulationProgress
 from custom_model.scenarios import Scenario
 from custom_model.stats import realtime_factor
@@ -94,13 +94,7 @@ class SnakeModel:
     def controls(self, times: np.ndarray) -> np.ndarray:
         """Pressures [bar] (len(times), 2n) of the gait, range-checked as the reference does."""
         s = self.scenario
-        g, n = s.gait, s.params.n_modules
-        if g.constant_pressures is not None:
-            return np.tile(g.pressures(0.0, n, s.params.max_pressure), (len(times), 1))
-        if g.is_wave:
-            g.validate(n, s.params.max_pressure, s.duration)
-            return wave_pressures(times, n, g.amplitude, g.offset, g.omega, g.delta, g.ramp_time)
-        return np.array([g.pressures(float(t), n, s.params.max_pressure) for t in times])
+        return s.gait.sampled(times, s.params.n_modules, s.params.max_pressure, s.duration)
 
     def check(self, t: float) -> None:
         """Raise SimulationError naming the simulated time t [s] if the state diverged."""

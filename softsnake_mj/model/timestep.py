@@ -259,11 +259,11 @@ def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOption
     """The default step [s]: a safety fraction of :func:`stability_limit` (SAFETY, or
     SAFETY_NATIVE for the native water), at most (eta / K) / RELAXATION_STEPS (accuracy:
     resolve the actuators' relaxation time even where nothing limits stability) and, where the
-    skin law acts ("points"), at most MAX_DAMPING_STEP over :func:`support_damping_rate` (so
-    a floating step never needs the split of ``softsnake_mj.water.step``: the split is for a
+    points law acts at every step, at most MAX_DAMPING_STEP over :func:`support_damping_rate`
+    (so a floating step never needs the split of ``softsnake_mj.stepper``: the split is for a
     splash or a deep roll, and Python-free runs, which damp instead of splitting, then take
     the same steps as ``simulate``), rounded down to a divisor of 1/30 s so that the paper's
-    30 Hz outputs fall on steps. The law path (``MjcfOptions.law_path``) does not change it.
+    30 Hz outputs fall on steps. Only the acting law's fields are read.
 
     Cached per (params, water, options): the linearisation and its bisection cost about as
     much as a short run, and sweeps, envelopes and tests build the same model many times."""

@@ -25,7 +25,6 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from custom_model.conventions import wave_pressures
 from custom_model.errors import SimulationError
 from custom_model.scenarios import Scenario
 from custom_model.stats import realtime_factor
@@ -44,16 +43,9 @@ WARP_STATS = ("engine", "device", "precision", "nworld", "world")  # metadata["s
 
 def gait_controls(scenario: Scenario, times: np.ndarray) -> np.ndarray:
     """Pressures [bar] (len(times), 2n) of the scenario's gait at ``times`` [s], range-checked
-    as ``softsnake_mj.simulate`` checks them (wave: SPEC 5 via ``wave_pressures``; the same
-    rule as ``SnakeModel.controls``, which needs a compiled model)."""
-    g, n, p_max = scenario.gait, scenario.params.n_modules, scenario.params.max_pressure
-    times = np.asarray(times, float)
-    if g.constant_pressures is not None:
-        return np.tile(g.pressures(0.0, n, p_max), (len(times), 1))
-    if g.is_wave:
-        g.validate(n, p_max, scenario.duration)
-        return wave_pressures(times, n, g.amplitude, g.offset, g.omega, g.delta, g.ramp_time)
-    return np.array([g.pressures(float(t), n, p_max) for t in times])
+    as ``softsnake_mj.simulate`` checks them (``Gait.sampled``, the one rule)."""
+    s = scenario
+    return s.gait.sampled(times, s.params.n_modules, s.params.max_pressure, s.duration)
 
 
 @dataclass
