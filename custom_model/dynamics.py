@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .conventions import cross
+from .ground.contacts import ContactState, GroundContacts
 from .hull import HullSlices, HullState
 from .kinematics import (
     _EPS_FLAT,
@@ -31,7 +32,7 @@ from .kinematics import (
     SliceState,
     SnakeKinematics,
 )
-from .params import SnakeParams, WaterParams
+from .params import GroundParams, SnakeParams, WaterParams
 from .skin import skin_grid
 from .water import NoWater, PointForces, make_water_law
 
@@ -62,6 +63,7 @@ class Evaluation:
         rings: kinematics of the skin rings.
         water: the skin points and their water forces (None without water).
         hull: the hull slices and their forces ("volume" only, else None).
+        contacts: the ground contacts and their forces (with a ground, else None).
     """
 
     M: np.ndarray
@@ -70,6 +72,7 @@ class Evaluation:
     rings: SliceState
     water: WaterState | None
     hull: HullState | None = None
+    contacts: ContactState | None = None
 
 
 class SnakeDynamics:
@@ -79,6 +82,7 @@ class SnakeDynamics:
         params, water: the robot and the water.
         n_quad: Gauss-Legendre nodes per module for the mass integrals.
         terms: terms of the modal series.
+        ground: the ground (SPEC 4d) or None; its contacts add to the water's forces.
     """
 
     def __init__(
@@ -87,6 +91,8 @@ class SnakeDynamics:
         water: WaterParams,
         n_quad: int = DEFAULT_QUADRATURE,
         terms: int = DEFAULT_SERIES_TERMS,
+        *,
+        ground: GroundParams | None = None,
     ) -> None:
         if not isinstance(n_quad, int) or not 1 <= n_quad <= 64:
             raise ValueError(f"n_quad must be an integer in [1, 64], got {n_quad!r}")
@@ -107,8 +113,12 @@ class SnakeDynamics:
         self.water_model = make_water_law(water, gravity=params.gravity, samples=("skin", "hull"))
         self.hull = HullSlices(params, self.water_model) if water.model == "volume" else None
         hull_xi = self.hull.xi if self.hull is not None else np.zeros(0)
+        # The ground's contact slices (SPEC 4d), after the hull's.
+        self.ground = GroundContacts(params, ground) if ground is not None else None
+        ground_xi = self.ground.xi if self.ground is not None else np.zeros(0)
+        self.n_hull = hull_xi.size
         self.kin = SnakeKinematics(
-            params, np.concatenate([self.mass_xi, self.ring_xi, hull_xi]), terms
+            params, np.concatenate([self.mass_xi, self.ring_xi, hull_xi, ground_xi]), terms
         )
         r2 = params.radius**2
         self.disc_inertia = r2 * np.array([0.25, 0.25, 0.5])  # per unit mass, slice axes
@@ -128,7 +138,12 @@ class SnakeDynamics:
 
     def hull_part(self, state: SliceState) -> SliceState:
         """The hull slices' part of an evaluation ("volume" only)."""
-        return self._part(state, slice(self.n_mass + self.n_ring, None))
+        start = self.n_mass + self.n_ring
+        return self._part(state, slice(start, start + self.n_hull))
+
+    def ground_part(self, state: SliceState) -> SliceState:
+        """The ground's contact slices' part of an evaluation (with a ground only)."""
+        return self._part(state, slice(self.n_mass + self.n_ring + self.n_hull, None))
 
     @staticmethod
     def _part(state: SliceState, sl: slice) -> SliceState:
@@ -215,7 +230,7 @@ class SnakeDynamics:
         # Joint forces: pressure, elasticity K l and damping eta l' act on the extensions only.
         p = self.params
         h[6:] += self.kp * pressures - p.stiffness * q_all[6:] - p.damping * qd_all[6:]
-        ws = hs = None
+        ws = hs = cs = None
         if self.has_water:
             ws = self.water_state(rings)
             h = h + self.water_generalised(rings, ws)
@@ -223,7 +238,10 @@ class SnakeDynamics:
             slices = self.hull_part(state)
             hs = self.hull.state(slices, q_all)
             h = h + self.hull.generalised(slices, hs)
-        return Evaluation(m, h, mass, rings, ws, hs)
+        if self.ground is not None:
+            cs = self.ground.state(self.ground_part(state), q_all)
+            h = h + self.ground.generalised(cs)
+        return Evaluation(m, h, mass, rings, ws, hs, cs)
 
     def acceleration(
         self, q_all: np.ndarray, qd_all: np.ndarray, pressures: np.ndarray
@@ -264,6 +282,11 @@ class SnakeDynamics:
             k_hull, c_hull = self.hull.stiffness_damping(slices, self.hull.state(slices, q_all))
             kq += k_hull
             cv += c_hull
+        if self.ground is not None:  # the ground's terms (custom_model.ground.contacts)
+            cs = self.ground.state(self.ground_part(state), q_all)
+            k_ground, c_ground = self.ground.stiffness_damping(cs)
+            kq += k_ground
+            cv += c_ground
         minv = np.linalg.inv(m)
         jac = np.zeros((2 * n, 2 * n))
         jac[:n, n:] = np.eye(n)

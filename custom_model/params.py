@@ -217,6 +217,61 @@ class WaterParams:
 _WATER_DEFAULTS = {f.name: f.default for f in fields(WaterParams)}
 
 
+@dataclass(frozen=True)
+class GroundParams:
+    """A flat rigid ground the body touches with its two actuator tubes (SPEC 4d).
+
+    Attributes (SI units; all chosen, SPEC 4d):
+        ground_z: height of the ground plane [m]; below the water's surface it is a shallow
+            bottom (both laws act and add), with ``WaterParams(model="none")`` dry land.
+        stiffness: k_g [N/m per metre of body], half on each tube: a resting straight body
+            sinks lambda g / k_g (0.27 mm at the defaults, lambda the mass per length).
+        damping: c_g [N s/m per metre of body], half on each tube (~48 % of the bounce's
+            critical damping).
+        damping_depth: delta_s [m]: the damping fades in over the first delta_s of
+            penetration, delta / (delta + delta_s), so the force has no jump at contact.
+        mu_forward, mu_backward, mu_lateral: sliding friction toward the head, toward the
+            tail and sideways [-] (snake skin on cloth, Hu, Nirody, Scott and Shelley, PNAS
+            2009).
+        slip_speed: v_s [m/s] regularising Coulomb friction: continuous through zero slip.
+        contact_radius: a [m], the tubes' radius (the McKibben actuators').
+        slices_per_module: slices per module the contact is evaluated on (midpoints).
+    """
+
+    ground_z: float = -0.05
+    stiffness: float = 2e4
+    damping: float = 100.0
+    damping_depth: float = 2e-4
+    mu_forward: float = 0.11
+    mu_backward: float = 0.14
+    mu_lateral: float = 0.20
+    slip_speed: float = 2e-3
+    contact_radius: float = 0.006
+    slices_per_module: int = 20
+
+    def __post_init__(self) -> None:
+        o = "GroundParams"
+        check_range(o, "ground_z", self.ground_z, -1e3, 1e3)
+        check_range(o, "stiffness", self.stiffness, 0.0, 1e9, low_open=True)
+        check_range(o, "damping", self.damping, 0.0, 1e7)
+        check_range(o, "damping_depth", self.damping_depth, 0.0, 1.0, low_open=True)
+        for name in ("mu_forward", "mu_backward", "mu_lateral"):
+            check_range(o, name, getattr(self, name), 0.0, 10.0)
+        check_range(o, "slip_speed", self.slip_speed, 0.0, 10.0, low_open=True)
+        check_range(o, "contact_radius", self.contact_radius, 0.0, 1.0, low_open=True)
+        check_range(o, "slices_per_module", self.slices_per_module, 1, 1000, integer=True)
+
+    def slice_xi(self, n_modules: int) -> tuple:
+        """Global xi (n S,) of the contact slices' midpoints and their weights (n S,): ds =
+        weight L_j (the volume law's midpoint rule, ``VolumeLaw.slice_xi``)."""
+        import numpy as np
+
+        s = self.slices_per_module
+        local = (np.arange(s) + 0.5) / s
+        xi = (np.arange(n_modules)[:, None] + local[None, :]).reshape(-1)
+        return xi, np.full(xi.size, 1.0 / s)
+
+
 def to_dict(obj: Any) -> dict[str, Any]:
     """Plain-dict view of a parameter dataclass (for JSON metadata)."""
     return {f.name: getattr(obj, f.name) for f in fields(obj)}

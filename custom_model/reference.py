@@ -31,7 +31,11 @@ class ReferenceModel:
         self.scenario = scenario
         self.options = options or SolverOptions()
         self.dyn = SnakeDynamics(
-            scenario.params, scenario.water, self.options.n_quad, self.options.series_terms
+            scenario.params,
+            scenario.water,
+            self.options.n_quad,
+            self.options.series_terms,
+            ground=scenario.ground,
         )
         self.n = scenario.params.n_dof
         self.tau = scenario.params.pressure_time_constant
@@ -112,6 +116,13 @@ class ReferenceModel:
             for key in ("slice_centre", "slice_force", "slice_moment"):
                 out[key] = np.empty((T, ns, 3))
             out["slice_area"], out["slice_length"] = np.empty((T, ns)), np.empty((T, ns))
+        if dyn.ground is not None:  # the ground's contacts (SPEC 4d)
+            nc = 2 * dyn.ground.n_slices
+            out["contact_point"], out["contact_friction"] = (
+                np.empty((T, nc, 3)),
+                np.empty((T, nc, 3)),
+            )
+            out["contact_normal"] = np.empty((T, nc))
         for i in range(T):
             q, qd = y[i, :n], y[i, n : 2 * n]
             state = dyn.kin.evaluate(q, qd)
@@ -130,6 +141,11 @@ class ReferenceModel:
                 out["slice_moment"][i] = hs.forces.moment
                 out["slice_area"][i] = hs.forces.area
                 out["slice_length"][i] = hs.samples.length
+            if dyn.ground is not None:
+                cs = dyn.ground.state(dyn.ground_part(state), q)
+                out["contact_point"][i] = cs.forces.point
+                out["contact_normal"][i] = cs.forces.normal
+                out["contact_friction"][i] = cs.forces.friction
         bend, extension = bend_extension(y[:, 6:n:2], y[:, 7:n:2], s.params.radius)
         return Trajectory(
             t=np.asarray(t, float),

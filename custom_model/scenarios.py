@@ -9,7 +9,7 @@ import numpy as np
 
 from .conventions import bend_extension
 from .gaits import PAPER_GAITS, Gait
-from .params import SnakeParams, WaterParams, check_range, to_dict
+from .params import GroundParams, SnakeParams, WaterParams, check_range, to_dict
 
 DROP_HEIGHT = 0.30  # m, base height of the paper's drop study
 GAIT_PERIODS = 3  # default duration of the gait studies, in gait periods
@@ -34,6 +34,8 @@ class Scenario:
             when ``params.pressure_time_constant`` > 0 (SPEC 4c); empty: the gait's mean
             pressures (1.5 bar for gait1/gait2: the pressures q0 is the equilibrium of), or a
             function gait's pressures at t = 0. Unused when tau = 0.
+        ground: the ground the body touches (SPEC 4d), or None (default: no ground, as in
+            the paper's studies); with water it is the bottom of shallow water (both act).
     """
 
     name: str
@@ -45,6 +47,7 @@ class Scenario:
     qd0: tuple[float, ...] = ()
     output_rate: float = 30.0
     p0: tuple[float, ...] = ()
+    ground: GroundParams | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -83,6 +86,18 @@ class Scenario:
             for i, v in enumerate(p0):
                 check_range("Scenario", f"p0[{i}]", v, 0.0, self.params.max_pressure)
             object.__setattr__(self, "p0", p0)
+        if self.ground is not None:
+            if not isinstance(self.ground, GroundParams):
+                kind = type(self.ground).__name__
+                raise ValueError(f"Scenario.ground must be None or a GroundParams, got {kind}")
+            check_range(
+                "GroundParams",
+                "contact_radius",
+                self.ground.contact_radius,
+                0.0,
+                self.params.radius,
+                low_open=True,
+            )  # fmt: skip  (two tubes at +-r side by side: a <= r)
 
     @property
     def initial_pressures(self) -> np.ndarray:
@@ -107,16 +122,20 @@ class Scenario:
         """JSON-ready description (the metadata of a trajectory)."""
         gait = {k: v for k, v in to_dict(self.gait).items() if k != "function"}
         gait["custom_function"] = self.gait.function is not None
-        return {
-            "name": self.name,
-            "params": to_dict(self.params),
-            "water": to_dict(self.water),
-            "gait": gait,
-            "duration": self.duration,
-            "q0": list(self.q0),
-            "qd0": list(self.qd0),
-            "output_rate": self.output_rate,
-        } | ({"p0": list(self.p0)} if self.p0 else {})
+        return (
+            {
+                "name": self.name,
+                "params": to_dict(self.params),
+                "water": to_dict(self.water),
+                "gait": gait,
+                "duration": self.duration,
+                "q0": list(self.q0),
+                "qd0": list(self.qd0),
+                "output_rate": self.output_rate,
+            }
+            | ({"p0": list(self.p0)} if self.p0 else {})
+            | ({"ground": to_dict(self.ground)} if self.ground is not None else {})
+        )
 
 
 def drop(

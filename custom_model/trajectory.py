@@ -40,8 +40,10 @@ ARRAY_FIELDS = (
 )
 # Optional per-slice arrays of a slice water law ("volume", SPEC 4b); None for point laws.
 SLICE_FIELDS = ("slice_centre", "slice_force", "slice_moment", "slice_area", "slice_length")
-# Optional arrays saved and loaded when present: the slices and the commanded pressures.
-OPTIONAL_FIELDS = (*SLICE_FIELDS, "pressure_command")
+# Optional per-contact arrays of the ground (SPEC 4d; two contacts per slice); None without one.
+GROUND_FIELDS = ("contact_point", "contact_normal", "contact_friction")
+# Optional arrays saved and loaded when present: the slices, the contacts, the commands.
+OPTIONAL_FIELDS = (*SLICE_FIELDS, *GROUND_FIELDS, "pressure_command")
 
 
 @dataclass
@@ -67,6 +69,12 @@ class Trajectory:
     Optional, with a pressure lag (``SnakeParams.pressure_time_constant`` > 0, SPEC 4c; None
     otherwise): pressure_command (T, 2n) the commanded pressures [bar], while ``pressure``
     holds the actual (lagging) ones.
+
+    Optional, with a ground (``Scenario.ground``, SPEC 4d; None otherwise), K = 2 contacts per
+    contact slice (slice-major: the tube at +r, then -r): contact_point (T, K, 3) where the
+    tube's lowest line meets the ground [m] (its normal and friction act there); contact_normal
+    (T, K) the normal force N [N] (upward); contact_friction (T, K, 3) the friction [N].
+    ``ground_force`` sums them.
     """
 
     t: np.ndarray
@@ -87,6 +95,9 @@ class Trajectory:
     slice_moment: np.ndarray | None = None
     slice_area: np.ndarray | None = None
     slice_length: np.ndarray | None = None
+    contact_point: np.ndarray | None = None
+    contact_normal: np.ndarray | None = None
+    contact_friction: np.ndarray | None = None
     pressure_command: np.ndarray | None = None
 
     def __post_init__(self) -> None:
@@ -114,6 +125,15 @@ class Trajectory:
         if self.slice_force is not None:
             return self.slice_force.sum(axis=1)
         return self.skin_force.sum(axis=1)
+
+    @property
+    def ground_force(self) -> np.ndarray:
+        """Total ground force on the body (T, 3) [N]: the normal forces and the friction."""
+        if self.contact_normal is None or self.contact_friction is None:
+            return np.zeros((len(self.t), 3))
+        out = self.contact_friction.sum(axis=1)
+        out[:, 2] += self.contact_normal.sum(axis=1)
+        return out
 
     @property
     def displaced_volume(self) -> np.ndarray:
