@@ -27,11 +27,21 @@ def _runs():
 def test_every_backend_runs_or_refuses_a_water_model_alike(model):
     """A 0.05 s drop with ``WaterParams(model=...)`` on every row of the table: each run
     either gives a trajectory of that backend or raises UnsupportedWaterModel, and every
-    refusal of the same model reads the same (the message names the model, not the backend)."""
+    refusal of the same model reads the same (the message names the model, not the backend).
+    MuJoCo's native water approximates a law: with no water ("none") it is a contradiction of
+    the options, a ValueError naming both fields."""
     base = scenarios.by_name("drop", 0.05)
     scenario = dataclasses.replace(base, water=dataclasses.replace(base.water, model=model))
     refusals = {}
     for label, name, options in _runs():
+        if model == "none" and options is not None and options.water == "native":
+            # no law to approximate: the options contradict the water, not a refusal
+            with pytest.raises(ValueError) as info:
+                backends.run(name, scenario, options)
+            assert not isinstance(info.value, UnsupportedWaterModel), label
+            text = str(info.value)
+            assert "MjcfOptions.water='native'" in text and "WaterParams.model='none'" in text
+            continue
         try:
             traj = backends.run(name, scenario, options)
         except UnsupportedWaterModel as exc:

@@ -37,7 +37,7 @@ def test_compare_writes_report(tmp_path, capsys) -> None:
 def test_strict_exit_status(tmp_path, monkeypatch) -> None:
     # 0.2 s of the 0.3 m drop: both backends are still in free fall, so everything agrees.
     out = tmp_path / "rep"
-    args = ["compare", "--scenario", "drop", "--water", "points", "--duration", "0.2"]
+    args = ["compare", "--scenario", "drop", "--water", "law", "--duration", "0.2"]
     args += ["--out", str(out), "--quiet", "--strict"]
     assert main(args) == 0
     assert json.loads((out / "report.json").read_text())["passed"]
@@ -45,8 +45,7 @@ def test_strict_exit_status(tmp_path, monkeypatch) -> None:
     monkeypatch.setitem(TOLERANCES, "head_rms", Tolerance(-1.0, -1.0, "cannot pass"))
     assert main(args) == 1
     assert (
-        "head_rms"
-        in json.loads((out / "report.json").read_text())["reports"]["drop/points"]["failed"]
+        "head_rms" in json.loads((out / "report.json").read_text())["reports"]["drop/law"]["failed"]
     )
 
 
@@ -60,7 +59,7 @@ def test_bad_scenario_name_is_a_usage_error(capsys) -> None:
 def test_bad_water_list_is_a_usage_error(capsys) -> None:
     with pytest.raises(SystemExit):
         main(["compare", "--scenario", "drop", "--water", "points,volume", "--out", "x"])
-    assert "subset of points, native" in capsys.readouterr().err
+    assert "subset of law, native, got 'points,volume'" in capsys.readouterr().err
 
 
 def test_unwritable_output_folder(tmp_path, capsys) -> None:

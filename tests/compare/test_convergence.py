@@ -29,11 +29,11 @@ def test_bend_error_falls_with_order_two(short_gait) -> None:
     scenario, ref = short_gait
     spatial = MjcfOptions(actuation="spatial", integrator="implicitfast")
     study = convergence_study(
-        scenario, ref, links=(4, 8), waters=("points",), couplings=("equality",), base=spatial
+        scenario, ref, links=(4, 8), waters=("law",), couplings=("equality",), base=spatial
     )
-    order = study.observed_order("points", "equality", "bend_rms")
+    order = study.observed_order("law", "equality", "bend_rms")
     assert 1.5 < order < 2.7, study.rows
-    assert "approaches the reference" in study.verdicts("bend_rms")["points/equality"]
+    assert "approaches the reference" in study.verdicts("bend_rms")["law/equality"]
 
 
 def test_timestep_rows_and_diverged_runs_are_recorded(short_gait) -> None:
@@ -42,7 +42,7 @@ def test_timestep_rows_and_diverged_runs_are_recorded(short_gait) -> None:
         scenario,
         ref,
         links=(2,),
-        waters=("points",),
+        waters=("law",),
         couplings=("equality",),
         timestep_factors=(0.5,),
         timestep_links=2,
@@ -51,7 +51,7 @@ def test_timestep_rows_and_diverged_runs_are_recorded(short_gait) -> None:
     assert len(steps) == 2 and steps[0] == pytest.approx(0.5 * steps[1])
     assert [r.links for r in study.link_rows] == [2]
     data = study.to_dict()
-    assert "points/timestep" in data["verdicts"] and len(data["rows"]) == 3
+    assert "law/timestep" in data["verdicts"] and len(data["rows"]) == 3
 
 
 def test_rows_keep_the_report_json_keys() -> None:
@@ -61,11 +61,11 @@ def test_rows_keep_the_report_json_keys() -> None:
 
     from compare.convergence import TRACKED, ConvergenceRow
 
-    ok = ConvergenceRow(4, "points", "equality", head_rms=0.01, timestep=1e-3, wall_s=2.0)
+    ok = ConvergenceRow(4, "law", "equality", head_rms=0.01, timestep=1e-3, wall_s=2.0)
     assert list(ok.to_dict()) == ["links", "water", "coupling", "error", "study", *TRACKED,
                                   "timestep", "wall_s"]  # fmt: skip
     assert ok.to_dict()["head_rms"] == 0.01 and ok.value("head_rms") == 0.01
-    bad = ConvergenceRow(16, "points", "free", error="diverged", study="links", wall_s=1.0)
+    bad = ConvergenceRow(16, "law", "free", error="diverged", study="links", wall_s=1.0)
     assert "timestep" not in bad.to_dict() and math.isnan(bad.to_dict()["speed_error"])
     with pytest.raises(KeyError, match="not a tracked error"):
         ok.value("wall_s")

@@ -14,7 +14,7 @@ def test_native_drop_deviation_covers_only_its_metrics() -> None:
     assert deviation_of("native", "drop", ["head_max", "water_fz_rms"]) is None
     assert deviation_of("native", "drop", ["head_max", "equilibrium_depth"]) is None
     assert deviation_of("native", "gait1", ["head_max"]) is None
-    assert deviation_of("points", "drop", ["head_max"]) is None
+    assert deviation_of("law", "drop", ["head_max"]) is None
     assert deviation_of("native", "drop", []) is None  # nothing failed: a PASS, not a deviation
 
 

@@ -22,7 +22,7 @@ def built() -> dict:
 
 @pytest.fixture(scope="module")
 def quick() -> envelope.Envelope:
-    return envelope.run_envelope(envelope.select(quick=True), ("points", "native"))
+    return envelope.run_envelope(envelope.select(quick=True), ("law", "native"))
 
 
 def test_case_set_covers_the_issue_dimensions(built):
@@ -66,7 +66,7 @@ def test_random_pressures_stay_in_range_and_are_smooth(built):
 
 def test_quick_rows_and_summary(quick, tmp_path):
     assert [(r.case, r.water) for r in quick.rows] == [
-        (c, w) for c in envelope.QUICK for w in ("points", "native")
+        (c, w) for c in envelope.QUICK for w in ("law", "native")
     ]
     for water, summary in quick.summary.items():
         rows = quick.rows_of(water)
@@ -84,23 +84,23 @@ def test_quick_rows_and_summary(quick, tmp_path):
     assert all(r.errors["speed_error"] is None for r in quick.rows if r.case != "omega_2")
     paths = envelope_page.write_report(tmp_path, quick)
     data = json.loads(paths["json"].read_text())
-    assert data["summary"]["points"]["cases"] == len(envelope.QUICK)
+    assert data["summary"]["law"]["cases"] == len(envelope.QUICK)
     assert "Validation envelope" in paths["html"].read_text()
 
 
 def test_a_planted_drag_fails_the_path_targets(quick):
     case = envelope.select(["omega_2"])[0].planted(water=DRAG_X15)
-    row = envelope.run_envelope([case], ("points",)).rows[0]
-    honest = next(r for r in quick.rows if (r.case, r.water) == ("omega_2", "points"))
+    row = envelope.run_envelope([case], ("law",)).rows[0]
+    honest = next(r for r in quick.rows if (r.case, r.water) == ("omega_2", "law"))
     assert not row.verdict["head_rms"] and not row.verdict["com_rms"] and not row.passed
     assert row.errors["head_rms"] > 2 * honest.errors["head_rms"]
 
 
 def test_tradeoff_point_agrees_with_the_envelope_row(quick):
     (point,) = tradeoff.run_tradeoff(
-        tradeoff.select_configs(["points default"]), gait_names=["omega_2"]
+        tradeoff.select_configs(["law default"]), gait_names=["omega_2"]
     )
-    row = next(r for r in quick.rows if (r.case, r.water) == ("omega_2", "points"))
+    row = next(r for r in quick.rows if (r.case, r.water) == ("omega_2", "law"))
     assert point.speed_error == pytest.approx(row.errors["speed_error"], rel=1e-9)
     assert point.head_rms == pytest.approx(row.errors["head_rms"], rel=1e-9)
     assert point.realtime_factor > 0

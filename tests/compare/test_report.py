@@ -33,7 +33,7 @@ def verdicts(report):
 
 def test_unplanted_comparison_passes(fast_gait) -> None:
     scenario, ref = fast_gait
-    report = compare_backends(scenario, MjcfOptions(water="points"), reference=ref)
+    report = compare_backends(scenario, MjcfOptions(water="law"), reference=ref)
     assert report.passed, report.failed
 
 
@@ -78,7 +78,7 @@ def test_mj_scenario_must_keep_duration(fast_gait) -> None:
 def test_job_writes_report_with_every_metric(tmp_path) -> None:
     job = Job(
         scenarios=("drop",),
-        waters=("points",),
+        waters=("law",),
         duration=2.0,  # floating for the last second: the balance metrics apply
         convergence_links=(),
         calibration_evaluations=0,
@@ -86,7 +86,7 @@ def test_job_writes_report_with_every_metric(tmp_path) -> None:
     )
     cv, written = run_job(job, tmp_path, progress=False, log=lambda s: None)
     data = json.loads((tmp_path / "report.json").read_text())
-    report = data["reports"]["drop/points"]
+    report = data["reports"]["drop/law"]
     names = {m.name for m in cv.reports[0].metrics}
     assert set(report["metrics"]) == names
     assert {"head_rms", "water_fz_rms", "equilibrium_depth", "submerged_mean_diff"} <= names
@@ -109,7 +109,7 @@ def test_interrupted_job_leaves_no_half_written_report(tmp_path, monkeypatch) ->
     monkeypatch.setattr(page, "render", interrupted)
     job = Job(
         scenarios=("drop",),
-        waters=("points",),
+        waters=("law",),
         duration=0.5,
         convergence_links=(),
         calibration_evaluations=0,

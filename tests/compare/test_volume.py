@@ -84,7 +84,7 @@ def test_volume_job_labels_the_law_and_skips_the_calibration(tmp_path) -> None:
     )
     cv, _ = run_job(job, tmp_path, progress=False, log=lambda s: None)
     labels = [r.label for r in cv.reports]
-    assert labels == [f"{s}/volume/{w}" for s in job.scenarios for w in ("points", "native")]
+    assert labels == [f"{s}/volume/{w}" for s in job.scenarios for w in ("law", "native")]
     assert cv.calibration is None and "native calibration skipped" in cv.notes[0]
     data = json.loads((tmp_path / "report.json").read_text())
     assert set(data["reports"]) == set(labels) and data["notes"] == cv.notes
@@ -92,7 +92,7 @@ def test_volume_job_labels_the_law_and_skips_the_calibration(tmp_path) -> None:
         names = {m.name for m in r.metrics}
         assert r.reference.slice_area is not None and "submerged_mean_diff" not in names
         assert data["reports"][r.label]["law"] == "volume"
-        if r.options.water == "points":
+        if r.options.water == "law":
             assert "displaced_volume_rms" in names and not r.skipped
         else:
             assert "displaced_volume_rms" in r.skipped
@@ -102,10 +102,10 @@ def test_volume_job_labels_the_law_and_skips_the_calibration(tmp_path) -> None:
 
 def test_page_plays_every_video_inline_and_points_keeps_its_keys(tmp_path) -> None:
     """Every video is a <video> player with its path relative to the page; a points job keeps
-    the labels and report keys of before issue 13 (no law, skipped or notes keys)."""
+    its labels and report keys (no law, skipped or notes keys)."""
     job = Job(
         scenarios=("drop",),
-        waters=("points",),
+        waters=("law",),
         duration=0.2,
         convergence_links=(),
         calibration_evaluations=0,
@@ -113,7 +113,7 @@ def test_page_plays_every_video_inline_and_points_keeps_its_keys(tmp_path) -> No
         save_trajectories=False,
     )
     cv, _ = run_job(job, tmp_path, progress=False, log=lambda s: None)
-    assert [r.label for r in cv.reports] == ["drop/points"]
+    assert [r.label for r in cv.reports] == ["drop/law"]
     assert not {"law", "skipped"} & cv.reports[0].to_dict().keys()
     assert "notes" not in cv.to_dict()
     cv.videos = {"drop": "videos/drop.mp4", "gait1": "videos/gait1.mp4"}

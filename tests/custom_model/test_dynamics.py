@@ -17,7 +17,7 @@ from custom_model import (
 )
 from custom_model.dynamics import SnakeDynamics
 from custom_model.kinematics import closed_form_arc, euler_rotation
-from custom_model.water import PointsWater
+from custom_model.water import PointsLaw
 
 DRY = WaterParams(model="none")
 TIGHT = SolverOptions(rtol=1e-10, atol=1e-12)
@@ -189,7 +189,7 @@ def test_water_point_jacobians_match_finite_differences():
 
 def test_water_law_and_its_derivatives():
     w = WaterParams()
-    law = PointsWater(w)
+    law = PointsLaw(w)
     x = np.array([[0, 0, -0.001], [0, 0, 0.001], [0, 0, -0.002]])
     v = np.array([[0.1, -0.2, 0.05], [0.3, 0, 0], [0.0, 0.0, 0.5]])
     f = law.forces(x, v)

@@ -11,8 +11,8 @@ import pytest
 from custom_model import scenarios
 from custom_model.gaits import Gait
 from custom_model.params import SnakeParams, WaterParams
-from custom_model.scenarios import Scenario
 from custom_model.reference import ReferenceModel
+from custom_model.scenarios import Scenario
 from custom_model.simulate import integrate, simulate
 from custom_model.trajectory import Trajectory
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import gaitsearch.executors as executors
-from custom_model.trajectory import window_start
+from custom_model.trajectory import window_first
 from gaitsearch.config import SweepConfig
 from gaitsearch.evaluate import evaluate, evaluate_batch
 from gaitsearch.grid import GaitPoint, make_grid, parse_values
@@ -99,7 +99,7 @@ def test_measure_on_a_circular_path():
     assert m.water_force_xy == pytest.approx(0.5) and m.water_force_z == pytest.approx(2.9)
 
 
-@pytest.mark.parametrize("omega", [FAST, 2 * math.pi / 1.55])  # window from sample 1 / sample 0
+@pytest.mark.parametrize("omega", [FAST, 2 * math.pi / 1.55])  # window end between samples / on one
 def test_batched_native_rollout_reproduces_simulate(omega):
     """The batched rows come from the same steps as ``softsnake_mj.simulate``: identical."""
     import softsnake_mj
@@ -107,7 +107,7 @@ def test_batched_native_rollout_reproduces_simulate(omega):
     p = GaitPoint(math.pi / 4, omega)
     row = evaluate_batch([p], NATIVE, threads=2)[0]
     traj = softsnake_mj.simulate(NATIVE.scenario(p), NATIVE.mj_options)
-    i0 = window_start(traj.t, 2 * p.period)
+    i0 = window_first(traj.t, p.period)
     ref = measure(traj.t[i0:], traj.com[i0:], traj.water_force[i0:], p.period, 0.45)
     # the refined start is a rollout call of its own, which cannot carry the contact solver's
     # warmstart over: states equal to round-off (measured 1e-13 relative)
