@@ -1,13 +1,17 @@
-"""The compiled path (custom_model.compiled) against its oracle, the numpy reference model.
+"""The compiled path (custom_model.compiled): what it runs, and the physics on its integrator.
 
-Kernels: the right-hand side, the Jacobian and the Trajectory outputs equal the numpy ones to
-1e-10 (relative to the largest entry) at random states, for several module counts, wet and dry
-points and both water laws. Physics: the invariants of tests/custom_model/test_dynamics.py hold
-on the compiled integrator. Studies: gait 1 and gait 2 swim at the numpy path's speed.
+The kernels' right-hand side, Jacobian and outputs against the numpy oracle at random states are
+tests/test_conformance.py's; here: the options and gaits that reach the kernels, the scenarios
+and options the path refuses (and "auto" runs on numpy), the invariants of
+tests/custom_model/test_dynamics.py on the compiled integrator, its steps and errors against
+the numpy run's, gait 1 and gait 2 at the numpy path's speed, and numba's on-disk cache.
 """
 
 import dataclasses
+import functools
 import math
+import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -19,6 +23,7 @@ from custom_model import Gait, Scenario, SnakeParams, SolverOptions, WaterParams
 from custom_model.compiled import (
     CompiledModel,
     cache,
+    dynamics,
     integrate_compiled,
     model,
     supported,
@@ -27,22 +32,12 @@ from custom_model.compiled import (
 from custom_model.errors import SimulationError
 from custom_model.kinematics import closed_form_arc, euler_rotation
 from custom_model.reference import ReferenceModel
-from custom_model.simulate import integrate
+from custom_model.simulate import integrate, simulate
 
 ROOT = Path(__file__).resolve().parents[2]
 DRY = WaterParams(model="none")
 TIGHT = SolverOptions(rtol=1e-10, atol=1e-12)
 KERNEL_RTOL = 1e-10  # both paths sum the same terms in another order: ~1e-13 is typical
-
-# Non-default values of every parameter the kernels read.
-ODD_PARAMS = dict(
-    rest_length=0.12, radius=0.015, module_mass=0.13, stiffness=1500.0, damping=60.0,
-    max_pressure=2.5, free_extension=0.05, gravity=9.7,
-)  # fmt: skip
-ODD_WATER = dict(
-    surface_z=0.01, density=1020.0, drag_coefficient=1.2, point_area=1.5e-4,
-    xi_points_per_module=7, n_sigma=8, support_stiffness=130.0, support_damping=1.5,
-)  # fmt: skip
 
 
 def wet_state(rng, params, water):
@@ -64,34 +59,13 @@ def assert_close(a, b, what):
     assert err < KERNEL_RTOL, f"{what}: relative error {err:.2e}"
 
 
-def models(n, law, odd=False):
-    params = SnakeParams(n_modules=n, **(ODD_PARAMS if odd else {}))
-    water = WaterParams(model=law, **(ODD_WATER if odd else {}))
+def models(n, law):
+    params = SnakeParams(n_modules=n)
+    water = WaterParams(model=law)
     amp = 0.4 * params.max_pressure
     gait = Gait(amplitude=amp, offset=0.5 * params.max_pressure, omega=1.3, delta=0.7)
     s = Scenario("kernels", params, water, gait, 1.0)
     return s, ReferenceModel(s), CompiledModel(s)
-
-
-@pytest.mark.parametrize(
-    "n, law, odd",
-    [(1, "points", False), (2, "points", True), (3, "points", False), (3, "none", False),
-     (5, "points", False), (5, "none", True)],
-)  # fmt: skip
-def test_rhs_and_jacobian_equal_numpy(n, law, odd):
-    s, ref, comp = models(n, law, odd)
-    rng = np.random.default_rng(10 * n + odd)
-    wet = 0
-    for _ in range(4):
-        y = wet_state(rng, s.params, s.water)
-        t = float(rng.uniform(0, 5))
-        assert_close(comp.rhs(t, y), ref.rhs(t, y), "rhs")
-        assert_close(comp.jacobian(t, y), ref.jacobian(t, y), "jacobian")
-        if law == "points":
-            sub = ref.outputs(np.array([t]), y[None]).submerged
-            assert 0 < sub.sum() < sub.size  # wet and dry points both present
-            wet += 1
-    assert wet == (4 if law == "points" else 0)
 
 
 def test_quadrature_and_series_options_reach_the_kernels():
@@ -104,24 +78,6 @@ def test_quadrature_and_series_options_reach_the_kernels():
     assert_close(comp.jacobian(0.4, y), ref.jacobian(0.4, y), "jacobian")
     # ... and they matter: the default options give another right-hand side.
     assert np.abs(CompiledModel(s).rhs(0.4, y) - ref.rhs(0.4, y)).max() > 1e-6
-
-
-@pytest.mark.parametrize(
-    "n, law, odd", [(1, "points", True), (3, "points", False), (2, "none", False)]
-)
-def test_outputs_equal_numpy(n, law, odd):
-    s, ref, comp = models(n, law, odd)
-    rng = np.random.default_rng(7 + n)
-    y = np.array([wet_state(rng, s.params, s.water) for _ in range(5)])
-    t = np.linspace(0.0, 2.0, 5)
-    a, b = comp.outputs(t, y), ref.outputs(t, y)
-    for name in ("com", "head", "tail", "backbone", "bend", "extension", "pressure", "skin"):
-        assert_close(getattr(a, name), getattr(b, name), name)
-    if law == "points":
-        assert_close(a.skin_force, b.skin_force, "skin_force")
-        assert b.submerged.any() and not b.submerged.all()
-    np.testing.assert_array_equal(a.skin_force == 0, b.skin_force == 0)
-    np.testing.assert_array_equal(a.submerged, b.submerged)
 
 
 def test_ramp_and_constant_gaits_equal_numpy():
@@ -144,13 +100,51 @@ def test_ramp_and_constant_gaits_equal_numpy():
 
 
 def test_unsupported_scenarios_are_named():
+    """Each reason names the field that asks for the numpy path."""
     s = scenarios.drop(duration=0.1)
     assert supported(s, SolverOptions()) is None
     f = dataclasses.replace(s, gait=Gait.from_function(lambda t: [0.0] * 6))
+    assert "Scenario.gait" in supported(f, SolverOptions())
     assert "Gait.from_function" in supported(f, SolverOptions())
-    assert "LSODA" in supported(s, SolverOptions(method="LSODA"))
+    why = supported(s, SolverOptions(method="LSODA"))
+    assert "SolverOptions.method" in why and "LSODA" in why
+    assert "SolverOptions.analytic_jacobian" in supported(s, SolverOptions(analytic_jacobian=False))
+    lag = dataclasses.replace(s, params=SnakeParams(pressure_time_constant=0.1))
+    assert "SnakeParams.pressure_time_constant" in supported(lag, SolverOptions())
     with pytest.raises(ValueError, match="compiled path cannot run"):
         CompiledModel(f)
+
+
+@pytest.mark.parametrize(
+    ("field", "value"), [("method", "Radau"), ("method", "LSODA"), ("analytic_jacobian", False)]
+)
+def test_compiled_path_options_it_cannot_honour_raise_naming_both_fields(field, value):
+    with pytest.raises(ValueError, match=f"SolverOptions.{field}=") as info:
+        SolverOptions(path="compiled", **{field: value})
+    assert "SolverOptions.path='compiled'" in str(info.value)
+    assert SolverOptions(path="auto", **{field: value}).path == "auto"  # auto: numpy then
+
+
+def test_compiled_path_raises_on_a_function_gait_and_auto_runs_it_on_numpy():
+    """A Gait.from_function is a Python callable the kernels cannot call: path "compiled"
+    refuses it naming the field, the default "auto" runs it on the numpy path. Its pressures
+    are the wave's, so the run is the compiled run of the wave: the two BDF runs take the same
+    steps (test_compiled_run_takes_the_numpy_runs_steps) and their CoM differ by round-off
+    (measured 1e-12 m); 1e-9 m leaves that a factor 1000 and is 1e-7 of the 13 mm the CoM
+    moves."""
+    wave = scenarios.gait1(duration=0.2)
+    n, pmax = wave.params.n_modules, wave.params.max_pressure
+    f = dataclasses.replace(
+        wave, gait=Gait.from_function(lambda t: wave.gait.pressures(t, n, pmax))
+    )
+    with pytest.raises(ValueError, match="SolverOptions.path='compiled'.*Scenario.gait"):
+        integrate(f, SolverOptions(path="compiled"))
+    assert SolverOptions().path == "auto"
+    traj = simulate(f)
+    assert traj.metadata["solver"]["path"] == "numpy"
+    compiled = simulate(wave)
+    assert compiled.metadata["solver"]["path"] == "compiled"
+    np.testing.assert_allclose(traj.com, compiled.com, rtol=0, atol=1e-9)
 
 
 # -- physics on the compiled integrator (the checks of test_dynamics.py) -------------------------
@@ -308,18 +302,102 @@ def test_compiled_code_is_loaded_from_the_disk_cache():
     assert (hits, misses) == (5, 0)
 
 
-def test_cache_is_dropped_when_any_kernel_source_changes(tmp_path):
-    """numba checks a cached kernel against its own file only; the package-wide digest drops
-    the cache when any file of the package changes (a callee's included)."""
-    (tmp_path / "a.py").write_text("x = 1\n")
-    pyc = tmp_path / "__pycache__"
-    pyc.mkdir()
-    (pyc / "a.f-1.py311.nbi").write_text("index")
-    assert cache.refresh(tmp_path)
-    assert not list(pyc.glob("*.nbi"))
-    (pyc / "a.f-1.py311.nbi").write_text("index")
-    assert not cache.refresh(tmp_path)  # unchanged sources: the cache stays
-    assert list(pyc.glob("*.nbi"))
-    (tmp_path / "b.py").write_text("y = 2\n")
-    assert cache.refresh(tmp_path)
-    assert not list(pyc.glob("*.nbi"))
+def _copy_sources(root, folders):
+    """The .py files of ``folders`` (repository-relative) under ``root``, no caches."""
+    for folder in folders:
+        shutil.copytree(ROOT / folder, root / folder, ignore=shutil.ignore_patterns("__*__"))
+
+
+def _locator(monkeypatch, root, py_file):
+    """(stamp, subfolder, cache folder) of a fresh ``KernelCacheLocator`` of a kernel in
+    ``py_file`` of the tree ``root`` (a process computes each digest once: afresh here)."""
+    with monkeypatch.context() as m:
+        m.setattr(cache, "ROOT", root)
+        m.setattr(cache, "sources_digest", functools.cache(cache.sources_digest.__wrapped__))
+        loc = cache.KernelCacheLocator(dynamics.rhs.py_func, str(py_file))
+        return loc.get_source_stamp(), loc.subfolder(), Path(loc.get_cache_path())
+
+
+@pytest.mark.parametrize("key", sorted(cache.KERNEL_FOLDERS))
+def test_kernel_cache_subfolder_is_a_digest_of_every_source_it_reads(key, tmp_path, monkeypatch):
+    """numba checks a cached kernel against its own file only; the locator stamps every
+    kernel of a folder with the digest of all the sources its kernels read (its callees'
+    folders included) and caches it in a subfolder named by that digest: changing, adding or
+    renaming any of those sources moves every kernel of the folder to a new subfolder."""
+    folders = cache.KERNEL_FOLDERS[key]
+    _copy_sources(tmp_path, folders)
+    py_file = sorted((tmp_path / key).glob("*.py"))[0]
+    stamp, subfolder, path = _locator(monkeypatch, tmp_path, py_file)
+    digest = cache.sources_digest(folders)  # of the repository's own sources, the same bytes
+    assert stamp == digest
+    assert subfolder == "kernels-" + digest[:16] and path.name == subfolder
+    seen = {subfolder}
+    for folder in folders:
+        source = sorted((tmp_path / folder).glob("*.py"))[-1]  # not the kernel's own file
+        text = source.read_text()
+        source.write_text(text + "# edited\n")
+        edited = _locator(monkeypatch, tmp_path, py_file)
+        assert edited[0] != digest and edited[2].name == edited[1], source
+        seen.add(edited[1])
+        source.write_text(text)
+        assert _locator(monkeypatch, tmp_path, py_file)[1] == subfolder  # back as it was
+    added = tmp_path / folders[-1] / "added.py"
+    added.write_text("x = 1\n")
+    seen.add(_locator(monkeypatch, tmp_path, py_file)[1])
+    added.unlink()
+    renamed = py_file.rename(py_file.with_name("renamed.py"))
+    seen.add(_locator(monkeypatch, tmp_path, renamed)[1])
+    assert len(seen) == len(folders) + 3  # every version of the sources its own subfolder
+
+
+def test_kernel_cache_locator_is_for_the_kernel_folders_only():
+    assert cache.kernel_folder(dynamics.__file__) == "custom_model/compiled"
+    assert cache.kernel_folder(ROOT / "softsnake_mj" / "law" / "kernel.py") == "softsnake_mj/law"
+    assert cache.kernel_folder(ROOT / "custom_model" / "simulate.py") is None
+    assert cache.KernelCacheLocator.from_function(integrate, integrate.__code__.co_filename) is None
+    stamps = {cache.sources_digest(f) for f in cache.KERNEL_FOLDERS.values()}
+    assert len(stamps) == len(cache.KERNEL_FOLDERS)  # each folder its own digest
+
+
+def test_importing_the_compiled_package_deletes_no_file(tmp_path):
+    """A copy of the package with cache files of every kind beside its kernels (entries of
+    numba's flat layout, a stamp of other sources, another digest's subfolder): importing
+    custom_model.compiled and compiling a kernel leaves every one of them, byte for byte,
+    and writes the new kernel into the subfolder of the sources' digest."""
+    shutil.copytree(
+        ROOT / "custom_model",
+        tmp_path / "custom_model",
+        ignore=shutil.ignore_patterns("__pycache__"),
+    )
+    pyc = tmp_path / "custom_model" / "compiled" / "__pycache__"
+    (pyc / "kernels-0123456789abcdef").mkdir(parents=True)
+    sentinels = {
+        pyc / "dynamics.rhs-1.py311.nbi": b"index",
+        pyc / "dynamics.rhs-1.py311.1.nbc": b"code",
+        pyc / "kernels.sha256": b"0" * 64 + b"\n",
+        pyc / "kernels-0123456789abcdef" / "gaits.envelope-35.py311.nbi": b"index",
+        pyc / "kernels-0123456789abcdef" / "gaits.envelope-35.py311.1.nbc": b"code",
+    }
+    for path, data in sentinels.items():
+        path.write_bytes(data)
+    before = sorted(p for p in pyc.rglob("*") if p.is_file())
+    code = (
+        "import custom_model.compiled as c, custom_model.compiled.gaits as g\n"
+        f"assert c.__file__.startswith({str(tmp_path)!r}), c.__file__\n"
+        "assert g.envelope(0.5, 1.0) == 0.5\n"
+        "print(g.envelope.stats.cache_path)\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True,
+        cwd=tmp_path, env=env,
+    )  # fmt: skip
+    for path, data in sentinels.items():
+        assert path.read_bytes() == data, path
+    after = sorted(p for p in pyc.rglob("*") if p.is_file())
+    assert set(before) <= set(after)
+    digest = cache.sources_digest(cache.KERNEL_FOLDERS["custom_model/compiled"])
+    new = pyc / ("kernels-" + digest[:16])
+    assert Path(out.stdout.strip()) == new
+    assert {p.parent for p in set(after) - set(before)} == {new}
+    assert any(p.suffix == ".nbi" for p in new.iterdir())

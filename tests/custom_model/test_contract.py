@@ -30,14 +30,13 @@ from custom_model.kinematics import EPS, euler_rotation, skin_points
 from custom_model.progress import SimulationProgress
 from custom_model.skin import keel_rows, ring_sigma, skin_grid
 from custom_model.stats import ReferenceStats, RunStats
-from custom_model.trajectory import swimming, window_swim
+from custom_model.trajectory import output_times, speed_window, swimming, window_swim
 from custom_model.water import (
     WATER_LAWS,
     NoWater,
     PointsLaw,
     check_supported,
     make_water_law,
-    make_water_model,
     supported_models,
 )
 
@@ -165,7 +164,6 @@ def test_water_laws_cover_every_model():
         law = make_water_law(WaterParams(model=name))
         assert law.name == name and law.samples == WATER_LAWS[name].samples == "skin"
     assert isinstance(make_water_law(WaterParams(model="none")), NoWater)
-    assert make_water_model is make_water_law  # the old name
 
 
 def test_unsupported_model_is_the_same_error_on_every_backend():
@@ -305,11 +303,40 @@ def test_swimming_of_a_straight_run():
     swim = swimming(t, com, period=2.0)
     assert swim.speed == pytest.approx(0.02, rel=1e-12)
     assert swim.heading == pytest.approx(heading, rel=1e-12)
-    assert window_swim(t[-121:], com[-121:]) == swim  # the window: the last 2 periods = 4 s
+    # the window: the last 2 periods = 4 s, from sample 180 (6 s) to the last (10 s)
+    assert speed_window(t, 2.0) == pytest.approx((6.0, 10.0), abs=1e-12)
+    assert window_swim(t[180], t[300], com[180], com[300]) == swim
     with pytest.raises(ValueError, match="needs 24.00 s"):
         swimming(t, com, period=12.0)
     with pytest.raises(ValueError, match="finite positive"):
         swimming(t, com, period=math.inf)
+
+
+def test_swimming_speed_window_is_exactly_two_periods():
+    """SPEC 6: a swimmer's CoM x(t) = v t + A sin(omega t) (the steady swimming speed v and
+    the body's oscillation at the gait frequency), sampled at 30 Hz over 3 periods T: the
+    window [T, 3 T] holds two whole periods, so the oscillation cancels and the speed is v.
+    The window's ends fall between samples (3 T up to one sample beyond the last one); their
+    cubic interpolation errs by at most dt^4 times the fourth derivative A omega^4 |sin|, and
+    |sin| <= 3 omega dt within 3 samples of a boundary: 6e-11 m at each end, 5e-10 of the
+    0.27 m swum in all, so 1e-9.
+
+    The nearest-sample window of the last 2 T before the last sample (the rule this replaces)
+    misses the period boundaries by a fraction of a sample at each end: here it starts 0.28
+    of a sample after T and ends 0.16 before 3 T, so it keeps A omega 0.44 dt of the
+    oscillation, 2.9e-4 of v; asserted > 1e-4, so only the exact window passes."""
+    v, amplitude, omega = 0.012, 0.01, 0.55  # m/s, m, rad/s
+    period = 2 * math.pi / omega
+    t = output_times(3 * period, 30.0)
+    com = np.zeros((t.size, 3))
+    com[:, 0] = v * t + amplitude * np.sin(omega * t)
+    assert t[-1] < 3 * period and (period * 30) % 1 > 0.25  # both ends between samples
+    start, end = speed_window(t, period)
+    assert (start, end) == pytest.approx((period, 3 * period), rel=1e-12)
+    assert swimming(t, com, period).speed == pytest.approx(v, rel=1e-9)
+    i0 = int(np.argmin(np.abs(t - (t[-1] - 2 * period))))  # the nearest-sample window
+    nearest = np.hypot(*(com[-1, :2] - com[i0, :2])) / (t[-1] - t[i0])
+    assert abs(nearest - v) > 1e-4 * v
 
 
 def test_contract_modules_do_not_import_the_solver():

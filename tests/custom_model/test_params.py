@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from custom_model import Gait, Scenario, SnakeParams, WaterParams, scenarios
+from custom_model.params import LAW_FIELDS, WATER_MODELS
 
 
 @pytest.mark.parametrize(
@@ -96,3 +97,36 @@ def test_scenario_validation():
         scenarios.by_name("swim")
     s = dataclasses.replace(scenarios.drop(), duration=1.0)  # dataclasses.replace makes variants
     assert s.duration == 1.0 and s.q0[2] == pytest.approx(0.30)
+
+
+def _away_from_default(name):
+    """A valid value of the WaterParams field ``name`` other than its default."""
+    default = getattr(WaterParams(), name)
+    return default + 1 if isinstance(default, int) else 0.5 * default
+
+
+LAW_FIELD_CASES = [
+    (law, name, model)
+    for law, names in LAW_FIELDS.items()
+    for name in names
+    for model in WATER_MODELS
+    if model != law
+]
+
+
+def test_every_law_with_fields_is_tested():
+    assert {law for law, _, _ in LAW_FIELD_CASES} == {k for k, v in LAW_FIELDS.items() if v}
+    assert set(LAW_FIELDS) == set(WATER_MODELS)
+
+
+@pytest.mark.parametrize(("law", "name", "model"), LAW_FIELD_CASES)
+def test_water_params_reject_a_field_of_another_law(law, name, model):
+    """A field only ``law`` reads, set away from its default under another model (which
+    would ignore it), is an error naming the field and WaterParams.model; under its own law
+    the same value is accepted."""
+    value = _away_from_default(name)
+    assert WaterParams(model=law, **{name: value}).model == law
+    with pytest.raises(ValueError, match=f"WaterParams.{name}=") as info:
+        WaterParams(model=model, **{name: value})
+    assert f"WaterParams.model={model!r}" in str(info.value)
+    assert WaterParams(model=model, **{name: getattr(WaterParams(), name)}).model == model
