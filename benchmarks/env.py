@@ -1,13 +1,15 @@
 """Environment steps per second of the default task: ``python benchmarks/env.py``.
 
-Measures ``soft_snake/swim`` (the suite's defaults: "points" water, ``MjcfOptions()``'s links
-per module, tau = 0.2 s) with uniformly random actions in [-1, 1]:
-- the dm_control environment, single thread (control steps of 1/30 s per second of wall time);
-- the Gymnasium env (``SoftSnake-Swim-v0``), single thread;
-- a 2-env ``SyncVectorEnv`` and a 2-env ``AsyncVectorEnv`` (steps of each env, summed);
-- the dm_control environment with the "points" law in numpy (``law_path="numpy"``, the
-  plugin's oracle) beside the default compiled plugin (``law_path="plugin"``).
-Target (issue 14): >= 500 control steps/s single-threaded. The machine may be shared with
+Measures ``soft_snake/swim`` (the suite's defaults: the "points" law, executed by the "law"
+water, ``MjcfOptions()``'s links per module, tau = 0.2 s) with uniformly random actions in
+[-1, 1]:
+- the dm_control environment, single thread (control steps of 1/30 s per second of wall time),
+  with the law's water (the law as MuJoCo's compiled passive callback) beside the "native"
+  water (MuJoCo's built-ins approximating the law);
+- the Gymnasium env (``SoftSnake-Swim-v0``), single thread, with ``--water``;
+- a 2-env ``SyncVectorEnv`` and a 2-env ``AsyncVectorEnv`` (steps of each env, summed).
+``--law volume`` measures the volume law instead. Target: >= 500 control steps/s
+single-threaded (dm_control env, the ``--water`` row). The machine may be shared with
 other work: the numbers are wall-clock; rerun on an idle machine before quoting them.
 """
 
@@ -27,14 +29,13 @@ sys.path.insert(0, os.path.dirname(_HERE))
 import numpy as np  # noqa: E402
 
 TARGET = 500.0  # control steps per second, single thread
+WATERS = ("law", "native")  # MjcfOptions.water: how MuJoCo executes the law
 
 
-def _dm_control(steps: int, water: str, law_path: str | None = None) -> float:
+def _dm_control(steps: int, law: str, water: str) -> float:
     from softsnake_mj import suite
 
-    kwargs = {"random": 0, "water": water}
-    if law_path is not None:
-        kwargs["law_path"] = law_path
+    kwargs = {"random": 0, "law": law, "water": water}
     env = suite.load("soft_snake", "swim", task_kwargs=kwargs)
     rng = np.random.default_rng(0)
     env.reset()
@@ -47,12 +48,12 @@ def _dm_control(steps: int, water: str, law_path: str | None = None) -> float:
     return n / (time.perf_counter() - start)
 
 
-def _gym(steps: int, water: str, vector: str | None) -> float:
+def _gym(steps: int, law: str, water: str, vector: str | None) -> float:
     import gymnasium
 
     import softsnake_mj.gym  # noqa: F401  (registers the ids)
 
-    kwargs = {"task_kwargs": {"water": water}}
+    kwargs = {"task_kwargs": {"law": law, "water": water}}
     if vector is None:
         env = gymnasium.make("SoftSnake-Swim-v0", **kwargs)
         n_envs = 1
@@ -78,22 +79,26 @@ def _gym(steps: int, water: str, vector: str | None) -> float:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=600, help="control steps per measurement")
-    parser.add_argument("--water", default="points", choices=("points", "native", "volume"))
+    parser.add_argument("--law", default="points", choices=("points", "volume"))
+    parser.add_argument(
+        "--water", default="law", choices=WATERS, help="the water of the Gymnasium rows"
+    )
     args = parser.parse_args(argv)
+    dm = {w: _dm_control(args.steps, args.law, w) for w in WATERS}
     rows = [
-        ("dm_control env, 1 thread", _dm_control(args.steps, args.water)),
-        ("dm_control env, law_path='numpy'", _dm_control(args.steps, args.water, "numpy")),
-        ("gymnasium env, 1 thread", _gym(args.steps, args.water, None)),
-        ("SyncVectorEnv x 2 (1 process)", _gym(args.steps, args.water, "sync")),
-        ("AsyncVectorEnv x 2 (2 processes)", _gym(args.steps, args.water, "async")),
+        *((f"dm_control env, water {w!r}", rate) for w, rate in dm.items()),
+        ("gymnasium env, 1 thread", _gym(args.steps, args.law, args.water, None)),
+        ("SyncVectorEnv x 2 (1 process)", _gym(args.steps, args.law, args.water, "sync")),
+        ("AsyncVectorEnv x 2 (2 processes)", _gym(args.steps, args.law, args.water, "async")),
     ]
     print(
-        f"soft_snake/swim, water {args.water!r}, {args.steps} steps each (os.cpu_count() = "
-        f"{os.cpu_count()}):"
+        f"soft_snake/swim, law {args.law!r}, {args.steps} steps each (os.cpu_count() = "
+        f"{os.cpu_count()}); the Gymnasium rows with water {args.water!r}:"
     )
     for label, rate in rows:
         print(f"  {label:34s} {rate:8.1f} control steps/s  ({rate / 30:6.1f}x real time)")
-    verdict = "met" if rows[0][1] >= TARGET else "NOT met"
+    print(f"  native / law (dm_control env): {dm['native'] / dm['law']:.2f}")
+    verdict = "met" if dm[args.water] >= TARGET else "NOT met"
     print(f"target >= {TARGET:g} control steps/s single-threaded (dm_control env): {verdict}")
 
 

@@ -11,12 +11,13 @@ time (the issue's target for the native rows) and, for calibration, the same ste
 here without valgrind (``mujoco.rollout`` of the same steps, best of REPEATS): the rate this
 machine delivered at that moment and the real-time factor it gave. What the count leaves
 out: cache misses and instruction-level parallelism (a wall-clock row can differ by their
-share), and anything outside ``mj_step`` (Python, outputs; the default's compiled law is a
-plugin, inside it).
+share), and anything outside ``mj_step`` (Python, outputs; the default's law is MuJoCo's
+passive callback, a compiled numba ``cfunc`` that ``mj_step`` calls: inside it).
 
 Needs valgrind (Debian: ``apt install valgrind``); without it, a message and exit code 0.
 Each row runs N steps of gait 1 from its floating start under callgrind (~0.5 s a step
-instrumented, most of it the interpreter's start-up).
+instrumented, most of it the interpreter's start-up; the law's row imports numba and loads
+its callback under callgrind too: the three rows took 10 min at --steps 2 on 2 busy cores).
 """
 
 from __future__ import annotations
@@ -33,8 +34,9 @@ import time
 # Run as a script this folder comes first on the import path, where benchmarks/mujoco.py would
 # shadow the mujoco package: drop it and put the repository root there instead.
 _HERE = os.path.dirname(os.path.abspath(__file__))
+_ROOT = os.path.dirname(_HERE)
 sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != _HERE]
-sys.path.insert(0, os.path.dirname(_HERE))
+sys.path.insert(0, _ROOT)
 
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
@@ -45,22 +47,25 @@ from custom_model.params import WaterParams  # noqa: E402
 from softsnake_mj import MjcfOptions  # noqa: E402
 from softsnake_mj.model.controls import full_controls  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
-from softsnake_mj.water import plugin  # noqa: E402
 
 ROWS = {  # name: (water law, MjcfOptions)
     "points native": ("points", MjcfOptions(water="native")),
     "volume native": ("volume", MjcfOptions(water="native")),
-    "points law (plugin)": ("points", MjcfOptions()),
+    "points law (callback)": ("points", MjcfOptions()),
 }
 BASELINE = "points native"
 TARGET = 100.0  # x real time (issue 13's native rows)
 REPEATS = 5  # timed runs of the same steps without valgrind: the best is shown
 
-# What runs under callgrind: the model, its start and controls from files, nothing else.
+# What runs under callgrind: the model, its start and controls from files, nothing else but,
+# for a law model, the law's passive callback (installed before the first step, and checked to
+# have run: it leaves its damping bound and status in userdata).
 CHILD = """
 import sys, numpy as np, mujoco
-if sys.argv[3]:
-    mujoco.mj_loadPluginLibrary(sys.argv[3])
+law = sys.argv[3] == "law"
+if law:
+    from softsnake_mj.law import kernel, tables
+    kernel.install()
 m = mujoco.MjModel.from_binary_path(sys.argv[1])
 z = np.load(sys.argv[2])
 d = mujoco.MjData(m)
@@ -69,6 +74,8 @@ mujoco.mj_forward(m, d)
 for ctrl in z["ctrl"]:
     d.ctrl[:] = ctrl
     mujoco.mj_step(m, d)
+if law and not (d.userdata[tables.U_RATE] > 0 and d.userdata[tables.U_STATUS] == 0):
+    sys.exit("the law's callback did not act")
 """
 
 
@@ -84,13 +91,14 @@ def dump(law: str, options: MjcfOptions, steps: int, folder: str) -> tuple[str, 
     return model, state, float(m.opt.timestep)
 
 
-def count(model: str, state: str, folder: str, plugin: str = "") -> int:
+def count(model: str, state: str, folder: str, law: bool = False) -> int:
     """Instructions executed inside ``mj_step`` (all of its calls) by the child run (which
-    loads the points law's plugin library ``plugin`` first, if given)."""
+    installs the law's passive callback first where ``law``)."""
     out = os.path.join(folder, "callgrind.out")
     tool = ["valgrind", "--tool=callgrind", "--toggle-collect=mj_step"]
-    cmd = [*tool, f"--callgrind-out-file={out}", sys.executable, "-c", CHILD, model, state, plugin]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    flag = "law" if law else ""
+    cmd = [*tool, f"--callgrind-out-file={out}", sys.executable, "-c", CHILD, model, state, flag]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=_ROOT)
     with open(out) as f:
         for line in f:
             if line.startswith(("summary:", "totals:")):
@@ -132,17 +140,16 @@ def main(argv: list[str] | None = None) -> int:
         for i, (name, (law, options)) in enumerate(ROWS.items(), 1):
             print(f"[{i}/{len(ROWS)}] {name}: counting under callgrind ...", file=sys.stderr)
             model, state, dt = dump(law, options, args.steps, folder)
-            lib = str(plugin.load()) if options.water == "points" else ""  # built at first use
-            instr = count(model, state, folder, lib) / args.steps
+            instr = count(model, state, folder, law=options.water == "law") / args.steps
             rows[name] = (instr, dt, wall_per_step(model, state))
     base = rows[BASELINE][0] / rows[BASELINE][1]
     print(f"gait 1, {args.steps} steps from the floating start; instructions inside mj_step;")
     print("timed here without valgrind: the machine's rate now and its real-time factor")
-    print(f"{'row':20s} {'step':>8s} {'instr/step':>10s} {'M instr/sim s':>13s} "
+    print(f"{'row':22s} {'step':>8s} {'instr/step':>10s} {'M instr/sim s':>13s} "
           f"{'ratio':>6s} {'G instr/s for 100x':>18s} {'here G/s':>9s} {'here':>7s}")  # fmt: skip
     for name, (per_step, dt, wall) in rows.items():
         per_second = per_step / dt
-        print(f"{name:20s} {'1/' + format(1 / dt, '.0f') + ' s':>8s} {per_step:10.0f} "
+        print(f"{name:22s} {'1/' + format(1 / dt, '.0f') + ' s':>8s} {per_step:10.0f} "
               f"{per_second / 1e6:13.1f} {per_second / base:6.2f} "
               f"{TARGET * per_second / 1e9:18.1f} {per_step / wall / 1e9:9.1f} "
               f"{dt / wall:6.1f}x")  # fmt: skip

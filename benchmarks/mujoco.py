@@ -1,25 +1,23 @@
 """Speed of the MuJoCo backend: ``python benchmarks/mujoco.py``.
 
 On the paper's gait 1 from its floating start, all ratios measured in one run:
-- "numpy": the default model with the "points" law on the numpy path (its oracle);
 - "default": ``MjcfOptions()`` (10 links, fixed actuators, Euler, the root in the middle, the
-  start refined, the law compiled in the plugin);
-- "before": the mechanism the defaults replaced (5 links, spatial tendons, implicitfast, tail
-  root, no refined start), the law compiled;
+  start refined, the "points" law inside MuJoCo's step as its compiled passive callback);
+- "legacy": the mechanism the defaults replaced (:data:`LEGACY_MECHANISM`: 5 links, spatial
+  tendons, implicitfast, tail root, no refined start), the law as the callback;
 - "fast": ``MjcfOptions.fast()`` (5 links at 1/240 s); "accurate": ``MjcfOptions.accurate()``;
 - "native": MuJoCo's built-ins at the default options; "native-5" with 5 links,
-  "native-before" with the mechanism before, "native-discrete" 5 links under "discrete" at
+  "native-legacy" with the legacy mechanism, "native-discrete" 5 links under "discrete" at
   1/60 s;
 for each: single thread ``softsnake_mj.simulate`` end to end on the whole gait 1 (37.7 s, outputs
 at 30 Hz) and the bare step loop over 4 s (steps per second, real-time factor = simulated /
 wall time; the best of REPEATS runs each, as ``timeit`` reports); the same batch of 8
 rollouts of 4 s that follows on one thread ("1 thread": MuJoCo's step alone, no Python per
-step), wherever the step is Python-free (native, none, the plugin); and that batch on 2
-threads: ``mujoco.rollout`` wherever the step is Python-free, else 2 Python threads stepping
-their own models. Aggregate real-time factor = rollouts * simulated time / wall time.
-Targets on 2 cores (issue 12): default path >= 50x; native >= 100x single-threaded and >= 150x
+step; every water runs inside MuJoCo's step, the law as the callback); and that batch on 2
+threads of ``mujoco.rollout``. Aggregate real-time factor = rollouts * simulated time / wall
+time. Targets on 2 cores: default path >= 50x; native >= 100x single-threaded and >= 150x
 batched. The machine may be shared: the numbers are wall-clock and say nothing about other
-loads.
+loads. ``--variants default native`` and ``--links 5`` shorten it.
 """
 
 from __future__ import annotations
@@ -29,7 +27,6 @@ import dataclasses
 import os
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 # This file is named like the package it measures: drop its folder from the import path (run
 # as a script it comes first and would shadow ``mujoco``) and put the repository root there.
@@ -44,7 +41,6 @@ from mujoco import rollout  # noqa: E402
 from custom_model import scenarios  # noqa: E402
 from softsnake_mj import MjcfOptions, simulate  # noqa: E402
 from softsnake_mj.model.controls import full_controls  # noqa: E402
-from softsnake_mj.options import LEGACY_MECHANISM  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 
 SECONDS = 4.0
@@ -52,6 +48,15 @@ BATCH = 8
 REPEATS = 3  # single-thread timings: the best of this many runs
 THREADS = 2
 FAST_STEP = 1 / 60  # s: the "fast native" variant's step (integrator "discrete")
+# The mechanism the defaults replaced, as MjcfOptions fields (the rest default): 5 links per
+# module, spatial actuator tendons, implicitfast, the free joint at the tail, no refined start.
+LEGACY_MECHANISM: dict[str, object] = dict(
+    links_per_module=5,
+    actuation="spatial",
+    integrator="implicitfast",
+    root="tail",
+    transient_substeps=1,
+)
 
 
 def single(sc, options: MjcfOptions) -> dict[str, float]:
@@ -86,7 +91,8 @@ def batch_native(
     seconds: float = SECONDS,
 ) -> float:
     """Aggregate real-time factor of ``batch`` rollouts of ``seconds`` each (gait phases
-    spread over 2 s) in one ``mujoco.rollout`` call on ``threads`` threads."""
+    spread over 2 s) in one ``mujoco.rollout`` call on ``threads`` threads: no Python in the
+    step under any water (the law is MuJoCo's passive callback, installed by the build)."""
     snake = SnakeModel.build(sc, options)
     m = snake.model
     dt = m.opt.timestep
@@ -105,42 +111,29 @@ def batch_native(
     states, _ = rollout.rollout(m, datas, init, controls)
     wall = time.perf_counter() - start
     if not np.all(np.isfinite(states)):
-        raise RuntimeError("a native rollout diverged")
+        raise RuntimeError(f"a rollout diverged (water {options.water!r})")
     return batch * seconds / wall
 
 
-def batch_points(sc, options: MjcfOptions) -> float:
-    snakes = [SnakeModel.build(sc, options) for _ in range(BATCH)]
-    dt = snakes[0].model.opt.timestep
-    ctrl = snakes[0].controls(np.arange(int(round(SECONDS / dt))) * dt)
-    start = time.perf_counter()
-    with ThreadPoolExecutor(THREADS) as pool:
-        list(pool.map(lambda s: s.advance(ctrl, 0.0), snakes))
-    return BATCH * SECONDS / (time.perf_counter() - start)
-
-
-BEFORE = LEGACY_MECHANISM  # the mechanism before issue 12 (MjcfOptions.legacy())
-
 VARIANTS = {
-    "numpy": MjcfOptions(law_path="numpy"),
     "default": MjcfOptions(),
-    "before": MjcfOptions(**BEFORE),
+    "legacy": MjcfOptions(**LEGACY_MECHANISM),
     "fast": MjcfOptions.fast(),
     "accurate": MjcfOptions.accurate(),
     "native": MjcfOptions(water="native"),
     "native-5": MjcfOptions(water="native", links_per_module=5),
-    "native-before": MjcfOptions(water="native", **BEFORE),
+    "native-legacy": MjcfOptions(water="native", **LEGACY_MECHANISM),
     "native-discrete": MjcfOptions(
         water="native", links_per_module=5, integrator="discrete", timestep=FAST_STEP
     ),
 }
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--links", type=int, nargs="*", default=None, help="override links")
     parser.add_argument("--variants", nargs="*", default=list(VARIANTS), help=" ".join(VARIANTS))
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     sc = scenarios.gait1(duration=SECONDS)
     print(f"gait 1, {SECONDS:g} s simulated; batch = {BATCH} rollouts on {THREADS} threads")
     header = (
@@ -153,14 +146,8 @@ def main() -> None:
         for links in args.links or [VARIANTS[name].links_per_module]:
             options = dataclasses.replace(VARIANTS[name], links_per_module=links)
             r = single(sc, options)
-            snake = SnakeModel.build(sc, options)
-            python_step = snake.water == "points" and not snake.in_plugin
-            agg = batch_points(sc, options) if python_step else batch_native(sc, options)
-            one = (
-                "-"
-                if python_step
-                else f"{max(batch_native(sc, options, 1) for _ in range(REPEATS)):.1f}"
-            )
+            agg = batch_native(sc, options)
+            one = f"{max(batch_native(sc, options, 1) for _ in range(REPEATS)):.1f}"
             print(
                 f"{name:15s} {links:5d} {r['dt_ms']:6.2f} {r['sim_steps_s']:17.0f} "
                 f"{r['sim_rtf']:6.1f} {r['loop_steps_s']:13.0f} {r['loop_rtf']:6.1f} "

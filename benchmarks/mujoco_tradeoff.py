@@ -1,6 +1,6 @@
 """Accuracy against speed of MuJoCo configurations: ``python benchmarks/mujoco_tradeoff.py``.
 
-For each configuration (links per module, step, integrator, actuator mechanism, law path) it
+For each configuration (links per module, step, integrator, actuator mechanism, water) it
 runs the paper's gaits 1 and 2 (full length, stepped on as the paper does) and its drop on
 MuJoCo and prints, against the reference (``custom_model.simulate``, run once per
 scenario): the swimming speed ratio, the head and centre-of-mass RMS path distance per body
@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import importlib
 import os
 import sys
 import time
@@ -29,17 +30,20 @@ from custom_model import scenarios  # noqa: E402
 from custom_model.errors import SimulationError  # noqa: E402
 from custom_model.simulate import simulate as reference  # noqa: E402
 from softsnake_mj import MjcfOptions, simulate  # noqa: E402
-from softsnake_mj.options import LEGACY_MECHANISM  # noqa: E402
 
-# Every row names its whole mechanism: BEFORE is the one the defaults replaced in issue 12.
-BEFORE = LEGACY_MECHANISM
-FIXED = dict(BEFORE, actuation="fixed", integrator="Euler")
+# benchmarks/mujoco.py, through the repository root (as a plain "mujoco" from this folder it
+# would shadow the mujoco package, which the path edit above prevents).
+mujoco_bench = importlib.import_module("benchmarks.mujoco")  # noqa: E402
+
+# Every row names its whole mechanism: LEGACY is the one the defaults replaced
+# (benchmarks/mujoco.py's LEGACY_MECHANISM: 5 links, spatial, implicitfast, tail root, x1 start).
+LEGACY = mujoco_bench.LEGACY_MECHANISM
+FIXED = dict(LEGACY, actuation="fixed", integrator="Euler")
 MID = dict(FIXED, root="middle")
 CONFIGS: list[tuple[str, dict]] = [
-    ("before, numpy law", dict(BEFORE, law_path="numpy")),
-    ("before, plugin", BEFORE),
-    ("before, middle +tr", dict(BEFORE, root="middle", transient_substeps=8)),
-    ("fixed implicitfast (derived)", dict(BEFORE, actuation="fixed")),
+    ("legacy, law callback", LEGACY),
+    ("legacy, middle +tr", dict(LEGACY, root="middle", transient_substeps=8)),
+    ("fixed implicitfast (derived)", dict(LEGACY, actuation="fixed")),
     ("fixed Euler 1/240", dict(FIXED, timestep=1 / 240)),
     ("fixed Euler 1/240 +tr", dict(FIXED, timestep=1 / 240, transient_substeps=16)),
     ("fixed Euler 1/240 +tr middle (fast)", dict(MID, timestep=1 / 240, transient_substeps=16)),
@@ -49,7 +53,7 @@ CONFIGS: list[tuple[str, dict]] = [
     ("10 links derived +tr middle (default)", {}),
     ("10 links 1/960 middle", dict(MID, timestep=1 / 960, links_per_module=10)),
     ("accurate()", dataclasses.asdict(MjcfOptions.accurate())),
-    ("native before", dict(BEFORE, water="native")),
+    ("native legacy", dict(LEGACY, water="native")),
     ("native 5 links", dict(water="native", links_per_module=5)),
     ("native (default)", dict(water="native")),
 ]

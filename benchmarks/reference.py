@@ -30,8 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from custom_model import Gait, SnakeParams, SolverOptions, scenarios, simulate
-from custom_model.scenarios import Scenario, gait_scenario
 from custom_model.reference import ReferenceModel
+from custom_model.scenarios import Scenario, gait_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 START_SNIPPET = """
@@ -90,12 +90,12 @@ def per_call(s: Scenario) -> None:
         print(f"  {label:9s} right-hand side {rhs * 1e6:7.1f} us, Jacobian {jac * 1e6:7.1f} us")
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=2, help="interleaved rounds (default 2)")
     ap.add_argument("--compiled-repeats", type=int, default=3, help="compiled runs per round")
     ap.add_argument("--skip-start", action="store_true", help="skip the compile/start timing")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     load = os.getloadavg()
     print(
         f"machine: {platform.machine()}, {os.cpu_count()} cpus, python "

@@ -1,8 +1,9 @@
 """Throughput of gait sweeps: ``python benchmarks/sweep.py [--gaits N] [--omega W]``.
 
-For each backend (reference; MuJoCo with "native" and "points" water) and executor (serial in
-this process; "local": batched ``mujoco.rollout`` threads for native water, worker processes
-otherwise; "dask": a LocalCluster of worker processes, one thread each), evaluates the same
+For each backend (reference; MuJoCo with the "native" and the "law" water, the points law) and
+executor (serial in this process; "local": batched ``mujoco.rollout`` threads on MuJoCo, every
+water, worker processes for the reference; "dask": a LocalCluster of worker processes, one
+thread each), evaluates the same
 N gaits (deltas spread over [0, pi], two periods each, nothing cached) and prints gaits per
 minute, simulated seconds per wall second, and the speed-up over the serial run of the same
 backend. Start-up (process spawn, cluster start) is included: it is what a user waits for.
@@ -34,18 +35,18 @@ CASES = (  # (label, backend, water, executor, workers)
     ("mujoco native", "mujoco", "native", "serial", 1),
     ("mujoco native", "mujoco", "native", "local", 2),
     ("mujoco native", "mujoco", "native", "dask", 2),
-    ("mujoco points", "mujoco", "points", "serial", 1),
-    ("mujoco points", "mujoco", "points", "local", 2),
-    ("mujoco points", "mujoco", "points", "dask", 2),
+    ("mujoco law", "mujoco", "law", "serial", 1),
+    ("mujoco law", "mujoco", "law", "local", 2),
+    ("mujoco law", "mujoco", "law", "dask", 2),
 )
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--gaits", type=int, default=4, help="gaits per case (default 4)")
     parser.add_argument("--omega", type=float, default=1.0, help="rad/s (default 1)")
-    parser.add_argument("--only", help="comma list of backends to run (reference,native,points)")
-    args = parser.parse_args()
+    parser.add_argument("--only", help="comma list of backends to run (reference,native,law)")
+    args = parser.parse_args(argv)
     grid = make_grid(
         [math.pi * (i + 0.5) / args.gaits for i in range(args.gaits)], [args.omega],
         paper_gaits=False,

@@ -5,8 +5,8 @@ On the paper's gait 1 from its floating start (the whole 37.7 s by default), rea
 (simulated / wall time) of:
 - "reference": ``custom_model.simulate`` on the compiled path (numba kernels, the default) and,
   for the volume law, on the numpy path too ("reference-numpy");
-- "mujoco-law": ``softsnake_mj.simulate`` with ``MjcfOptions()``, the law at every step (the
-  points law compiled as a plugin; the volume law's hull kernel in numpy);
+- "mujoco-law": ``softsnake_mj.simulate`` with ``MjcfOptions()``, the law at every step (either
+  law as MuJoCo's compiled passive callback, ``softsnake_mj.law``);
 - "mujoco-native": ``MjcfOptions(water="native")``, MuJoCo's built-ins approximating the law;
 - "native-loop": the native model's bare step loop (``SnakeModel.advance``, Python per step,
   no outputs) over 4 s;
@@ -41,8 +41,8 @@ import numpy as np  # noqa: E402
 
 from custom_model import scenarios  # noqa: E402
 from custom_model.params import WaterParams  # noqa: E402
-from custom_model.solver import SolverOptions  # noqa: E402
 from custom_model.simulate import simulate as simulate_reference  # noqa: E402
+from custom_model.solver import SolverOptions  # noqa: E402
 from softsnake_mj import MjcfOptions  # noqa: E402
 from softsnake_mj import simulate as simulate_mujoco  # noqa: E402
 from softsnake_mj.rollout import rollout  # noqa: E402
@@ -113,11 +113,11 @@ def _cell(v: float | None) -> str:
     return f"{v:9.1f}x" if v is not None else f"{'-':>10s}"
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, help="simulated seconds (default: 37.7)")
     parser.add_argument("--variants", nargs="*", default=list(VARIANTS), help=" ".join(VARIANTS))
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     span = args.duration or scenarios.gait1().duration
     print(
         f"gait 1, {span:.1f} s simulated; native-batch: {BATCH} x {BATCH_SECONDS:g} s on "

@@ -37,13 +37,32 @@ def _load(name: str):
     return module
 
 
-@pytest.mark.parametrize("water", ["native", "points"])
+@pytest.mark.parametrize("water", ["native", "law"])
 def test_mujoco_benchmark_batches_run(water: str) -> None:
     bench = _load("mujoco")
     sc = scenarios.gait1(duration=bench.SECONDS)
     options = MjcfOptions(water=water)
-    rate = bench.batch_native(sc, options, 1)  # native, and the plugin's Python-free path
+    rate = bench.batch_native(sc, options, 1)  # the law as the callback: Python-free too
     assert math.isfinite(rate) and rate > 0.0
+
+
+def test_mujoco_benchmarks_name_the_legacy_mechanism_once() -> None:
+    """The mechanism the defaults replaced lives in benchmarks/mujoco.py (the package has no
+    such preset); the tradeoff table reads it from there, and every row of either table is a
+    valid ``MjcfOptions``."""
+    bench, tradeoff = _load("mujoco"), _load("mujoco_tradeoff")
+    legacy = MjcfOptions(**bench.LEGACY_MECHANISM)
+    assert (legacy.links_per_module, legacy.actuation, legacy.integrator) == (
+        5, "spatial", "implicitfast",
+    )  # fmt: skip
+    assert (legacy.root, legacy.transient_substeps) == ("tail", 1)
+    assert tradeoff.LEGACY == bench.LEGACY_MECHANISM
+    assert bench.VARIANTS["legacy"] == legacy
+    for _, fields in tradeoff.CONFIGS:
+        MjcfOptions(**fields)
+    assert [n for n, f in tradeoff.CONFIGS if f == bench.LEGACY_MECHANISM] == [
+        "legacy, law callback"
+    ]
 
 
 def test_warp_benchmark_c_rollout_runs() -> None:
@@ -72,3 +91,27 @@ def test_instructions_benchmark_counts_the_native_step(tmp_path) -> None:
         pytest.skip("valgrind not installed: the count itself is not run")
     instructions = bench.count(model, state, str(tmp_path))
     assert instructions > 0
+
+
+def test_instructions_benchmark_child_steps_the_law_as_the_callback(tmp_path) -> None:
+    """The law's row: the child that callgrind runs installs the law's passive callback before
+    stepping the dumped model (its tables travel in the .mjb), and stops with an error when
+    the law did not act; here it is run without valgrind on 20 steps of the floating start."""
+    import subprocess
+
+    bench = _load("instructions")
+    assert "points law (callback)" in bench.ROWS
+    model, state, _ = bench.dump("points", MjcfOptions(), 20, str(tmp_path))
+    run = [sys.executable, "-c", bench.CHILD, model, state]
+    subprocess.run([*run, "law"], check=True, cwd=bench._ROOT)
+    wall = bench.wall_per_step(model, state)
+    assert math.isfinite(wall) and wall > 0.0
+
+
+def test_env_benchmark_steps_both_waters() -> None:
+    """benchmarks/env.py's dm_control row under the law's water and under the native one."""
+    bench = _load("env")
+    assert bench.WATERS == ("law", "native")
+    for water in bench.WATERS:
+        rate = bench._dm_control(3, "points", water)
+        assert math.isfinite(rate) and rate > 0.0
