@@ -56,11 +56,14 @@ WATERS = {"points": POINTS, "volume": VOLUME}
 
 def _height(rng: np.random.Generator, water: WaterParams, wetness: str, size: float) -> float:
     """A height of the body's base: above the water, across the surface, or under it."""
-    return water.surface_z + {
-        "dry": 0.4,
-        "partly": rng.uniform(-0.3, 0.3) * size,
-        "fully": -0.4,
-    }[wetness]
+    return (
+        water.surface_z
+        + {
+            "dry": 0.4,
+            "partly": rng.uniform(-0.3, 0.3) * size,
+            "fully": -0.4,
+        }[wetness]
+    )
 
 
 # -- the compiled laws themselves -----------------------------------------------------------------
@@ -158,7 +161,9 @@ def reference_kernels(law: str) -> Callable[[np.random.Generator, str], list[Pai
                 pairs.append((f"rhs n={n}", comp.rhs(ti, y), ref.rhs(ti, y)))
                 pairs.append((f"jacobian n={n}", comp.jacobian(ti, y), ref.jacobian(ti, y)))
             a, b = comp.outputs(t, ys), ref.outputs(t, ys)
-            fields = ("skin_force",) if law == "points" else ("slice_force", "slice_moment")
+            fields = ("skin_force",) if law == "points" else (
+                "slice_force", "slice_moment", "slice_centre", "slice_length"
+            )  # fmt: skip
             pairs += [(f"{k} n={n}", getattr(a, k), getattr(b, k)) for k in fields]
             if law == "volume":
                 pairs.append((f"area n={n}", a.slice_area, b.slice_area))

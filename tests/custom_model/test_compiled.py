@@ -68,6 +68,35 @@ def models(n, law):
     return s, ReferenceModel(s), CompiledModel(s)
 
 
+# Non-default values of every body parameter the kernels read.
+ODD_PARAMS = dict(
+    rest_length=0.12, radius=0.015, module_mass=0.13, stiffness=1500.0, damping=60.0,
+    max_pressure=2.5, free_extension=0.05, gravity=9.7,
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("n, odd", [(1, False), (2, True), (5, False), (5, True)])
+def test_kinematics_dynamics_and_outputs_equal_numpy(n, odd):
+    """The kernels' part that is not a water law (tests/test_conformance.py has the laws):
+    with no water, the right-hand side, the Jacobian and every kinematic output (com, head,
+    tail, backbone, bend, extension, skin) at random moving states equal the numpy model's,
+    for module counts and body parameters the conformance table does not run."""
+    params = SnakeParams(n_modules=n, **(ODD_PARAMS if odd else {}))
+    amp = 0.4 * params.max_pressure
+    gait = Gait(amplitude=amp, offset=0.5 * params.max_pressure, omega=1.3, delta=0.7)
+    s = Scenario("kernels", params, DRY, gait, 1.0)
+    ref, comp = ReferenceModel(s), CompiledModel(s)
+    rng = np.random.default_rng(10 * n + odd)
+    ys = np.array([wet_state(rng, params, WaterParams()) for _ in range(4)])
+    t = rng.uniform(0, 5, 4)
+    for ti, y in zip(t, ys, strict=True):
+        assert_close(comp.rhs(ti, y), ref.rhs(ti, y), "rhs")
+        assert_close(comp.jacobian(ti, y), ref.jacobian(ti, y), "jacobian")
+    a, b = comp.outputs(t, ys), ref.outputs(t, ys)
+    for name in ("com", "head", "tail", "backbone", "bend", "extension", "pressure", "skin"):
+        assert_close(getattr(a, name), getattr(b, name), name)
+
+
 def test_quadrature_and_series_options_reach_the_kernels():
     """Other n_quad and an odd number of series terms (the parity split of the coefficients)."""
     s, _, _ = models(3, "points")
