@@ -197,6 +197,33 @@ def gait2(
     return gait_scenario("gait2", PAPER_GAITS["gait2"], params, water, duration)
 
 
+def crawl(
+    gait: Gait | None = None,
+    params: SnakeParams | None = None,
+    ground: GroundParams | None = None,
+    water: WaterParams | None = None,
+    duration: float | None = None,
+    name: str = "crawl",
+) -> Scenario:
+    """A crawling study (SPEC 4d): start straight, at rest on the ground under the gait's mean
+    pressures (the static equilibrium of :func:`custom_model.statics.rest_equilibrium`, as the
+    swimming studies start afloat), then apply ``gait`` (default the paper's gait 1) for 3
+    periods. ``ground`` defaults to ``GroundParams()``, ``water`` to none (dry land); with
+    water, the ground is the bottom of shallow water and both act."""
+    from .statics import rest_equilibrium
+
+    gait = gait or PAPER_GAITS["gait1"]
+    params = params or SnakeParams()
+    ground = ground or GroundParams()
+    water = water or WaterParams(model="none")
+    if duration is None:
+        duration = GAIT_PERIODS * gait.period
+    mean = gait.mean_pressures(params.n_modules)
+    common = np.repeat(0.5 * (mean[0::2] + mean[1::2]), 2)  # same pressure on both: straight
+    q0 = rest_equilibrium(params, water, common, ground)
+    return Scenario(name, params, water, gait, duration, tuple(q0), ground=ground)
+
+
 SCENARIOS = {"drop": drop, "gait1": gait1, "gait2": gait2}
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from . import water as wlaw
+from .contacts import Contacts, ContactWork, contact_generalised, contact_state, contact_stiffness
 from .gaits import Pressures, pressures
 from .hull import HullWork
 from .kinematics import OK, Geometry, Work, cross3, evaluate, pose_status
@@ -50,6 +51,7 @@ class Model(NamedTuple):
     wat: Water
     gait: Pressures
     n_rings: int
+    ground: Contacts  # the ground's contact slices (none without a ground)
 
 
 class Buffers(NamedTuple):
@@ -58,6 +60,7 @@ class Buffers(NamedTuple):
     ws: Work
     sk: Skin
     hw: HullWork  # the "volume" law's slices (none for the point laws)
+    cw: ContactWork  # the ground's contacts (none without a ground)
     M: np.ndarray  # (N, N)
     h: np.ndarray  # (N,)
     p: np.ndarray  # (2n,) pressures
@@ -144,7 +147,13 @@ def terms(model: Model, buf: Buffers, t: float, q: np.ndarray, qd: np.ndarray) -
     b = model.body
     for c in range(buf.p.shape[0]):
         h[6 + c] += b.kp * buf.p[c] - b.stiffness * q[6 + c] - b.damping * qd[6 + c]
-    return wlaw.generalised_force(model.wat, model.geo, ws, buf.hw, model.n_rings, h, buf.info)
+    st = wlaw.generalised_force(model.wat, model.geo, ws, buf.hw, model.n_rings, h, buf.info)
+    if st != OK or model.ground.weight.shape[0] == 0:
+        return st
+    st = contact_state(model.ground, ws, buf.cw, buf.info)
+    if st == OK:
+        contact_generalised(model.ground, model.geo, ws, buf.cw, h)
+    return st
 
 
 @njit(cache=True)
@@ -183,6 +192,11 @@ def jacobian(model: Model, buf: Buffers, t: float, y: np.ndarray, out: np.ndarra
     )
     if st != OK:
         return st
+    if model.ground.weight.shape[0] > 0:
+        st = contact_state(model.ground, ws, buf.cw, buf.info)
+        if st != OK:
+            return st
+        contact_stiffness(model.ground, model.geo, ws, buf.cw, kq, cv)
     for k in range(6, N):
         kq[k, k] -= model.body.stiffness
         cv[k, k] -= model.body.damping

@@ -20,7 +20,8 @@ class Pressures(NamedTuple):
     """A gait the compiled code can evaluate.
 
     kind: ``WAVE`` or ``CONSTANT``; offset, amplitude [bar]; omega [rad/s]; ramp_time [s]
-    (0: none); phases: (2n,) (k-1) pi + (j-1) delta [rad]; values: (2n,) constant pressures [bar].
+    (0: none); phases: (2n,) (k-1) actuator_phase + (j-1) delta [rad]; values: (2n,) constant
+    pressures [bar].
     """
 
     kind: int

@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from ..conventions import bend_extension, wave_phases, wave_pressures
+from ..conventions import bend_extension, wave_phases
 from ..errors import SimulationError
 from ..kinematics import MAX_BEND, series_coefficients, split_global_xi
 from ..progress import SimulationProgress
@@ -27,8 +27,10 @@ from ..trajectory import Trajectory, output_times
 from ..water.registry import WATER_LAWS
 from ..water.volume import VERTICAL_LIMIT
 from . import bdf
+from .contacts import Contacts, make_contact_work
 from .dynamics import NONFINITE, SINGULAR, Body, Buffers, Model, jacobian, rhs
 from .gaits import CONSTANT, WAVE, Pressures
+from .ground_law import GROUND_VERTICAL, ground_coeffs
 from .hull import Hull, make_hull_work
 from .kinematics import BEND, EULER, LENGTH, Geometry, make_work, split_coefficients
 from .outputs import sample_outputs
@@ -87,7 +89,7 @@ def _pressures(scenario: Scenario) -> Pressures:
         values = np.asarray(g.mean_pressures(n), float)
         return Pressures(CONSTANT, 0.0, 0.0, 0.0, 0.0, np.zeros(2 * n), values)
     ramp = float(g.ramp_time)
-    phases = wave_phases(n, g.delta)
+    phases = wave_phases(n, g.delta, g.actuator_phase)
     return Pressures(WAVE, g.offset, g.amplitude, g.omega, ramp, phases, np.zeros(2 * n))
 
 
@@ -106,12 +108,30 @@ def _hull(model: ReferenceModel, first: int) -> Hull:
     )
 
 
+def _ground(model: ReferenceModel, first: int) -> Contacts:
+    """The ground's contact slices (``dyn.ground``, custom_model.ground), or none."""
+    s, contacts = model.scenario, model.dyn.ground
+    from ..params import GroundParams
+
+    ground = s.ground if s.ground is not None else GroundParams()
+    if contacts is None:
+        return Contacts(ground_coeffs(ground), first, np.zeros(0), np.zeros(0, np.int64), 0.0)
+    return Contacts(
+        ground_coeffs(ground),
+        first,
+        np.asarray(contacts.weight, float),
+        np.asarray(contacts.module, np.int64),
+        float(s.params.radius),
+    )
+
+
 def build(model: ReferenceModel) -> tuple[Model, Buffers]:
     """The kernels' immutable model and writable buffers for a numpy ``ReferenceModel``."""
     s, dyn = model.scenario, model.dyn
     p, w = s.params, s.water
     hull_xi = dyn.hull.xi if dyn.hull is not None else np.zeros(0)
-    xi = np.concatenate([dyn.mass_xi, dyn.ring_xi, hull_xi])
+    ground_xi = dyn.ground.xi if dyn.ground is not None else np.zeros(0)
+    xi = np.concatenate([dyn.mass_xi, dyn.ring_xi, hull_xi, ground_xi])
     geo = _geometry(s, model.options, xi)
     body = Body(
         np.asarray(dyn.mass, float),
@@ -141,6 +161,7 @@ def build(model: ReferenceModel) -> tuple[Model, Buffers]:
         make_work(p.n_modules, xi.size),
         make_skin(n_rings * sigma.size, N),
         make_hull_work(hull_xi.size, N),
+        make_contact_work(ground_xi.size, N),
         np.zeros((N, N)),
         np.zeros(N),
         np.zeros(2 * p.n_modules),
@@ -148,7 +169,8 @@ def build(model: ReferenceModel) -> tuple[Model, Buffers]:
         np.zeros((N, N)),
         np.zeros(4),
     )
-    return Model(geo, body, wat, _pressures(s), n_rings), buf
+    first_contact = int(dyn.n_mass) + n_rings + hull_xi.size
+    return Model(geo, body, wat, _pressures(s), n_rings, _ground(model, first_contact)), buf
 
 
 def status_message(status: int, info: np.ndarray) -> str:
@@ -171,6 +193,11 @@ def status_message(status: int, info: np.ndarray) -> str:
             f"Euler singularity: slice {j} of the hull stands vertically (|t x z| = "
             f"{value:.3g} < {VERTICAL_LIMIT:g}), outside the swimming envelope of the volume "
             "water law"
+        )
+    if status == GROUND_VERTICAL:
+        return (
+            f"Euler singularity: ground contact slice {j} stands vertically (|t_h| = "
+            f"{value:.3g} < 1e-09), outside the crawling envelope of the ground law"
         )
     if status == NONFINITE:
         return "non-finite acceleration (the state diverged)"
@@ -217,7 +244,7 @@ class CompiledModel(ReferenceModel):
         g, nm = self.scenario.gait, self.scenario.params.n_modules
         if g.constant_pressures is not None:
             return np.tile(g.mean_pressures(nm), (t.size, 1))
-        return wave_pressures(t, nm, g.amplitude, g.offset, g.omega, g.delta, g.ramp_time)
+        return g.wave(t, nm)
 
     def outputs(self, t: np.ndarray, y: np.ndarray) -> Trajectory:
         """Every field of SPEC 7 at the states y (T, 2N), as ``ReferenceModel.outputs``."""
@@ -241,12 +268,22 @@ class CompiledModel(ReferenceModel):
             "slice_area": np.empty((T, n_s)),
             "slice_length": np.empty((T, n_s)),
         }
-        bad = sample_outputs(self.kernel, self.buffers, t, y, *out.values(), *slices.values())
+        n_c = self.buffers.cw.ds.size  # the ground's contacts (0 without a ground)
+        contacts = {
+            "contact_point": np.empty((T, n_c, 3)),
+            "contact_normal": np.empty((T, n_c)),
+            "contact_friction": np.empty((T, n_c, 3)),
+        }
+        bad = sample_outputs(
+            self.kernel, self.buffers, t, y, *out.values(), *slices.values(), *contacts.values()
+        )
         if bad >= 0:
             self._check(int(self.buffers.info[0]), float(t[bad]))
         out["pressure"] = self.sampled_pressures(t)
         if self.kernel.wat.law == VOLUME:
             out.update(slices)
+        if n_c:
+            out.update(contacts)
         bend, extension = bend_extension(y[:, 6:n:2], y[:, 7:n:2], s.params.radius)
         return Trajectory(
             t=t,

@@ -13,6 +13,7 @@ import numpy as np
 from numba import njit
 
 from . import water as wlaw
+from .contacts import contact_state
 from .dynamics import Buffers, Model
 from .hull import hull_state
 from .kinematics import OK, evaluate, pose_status
@@ -23,11 +24,13 @@ def sample_outputs(
     model: Model, buf: Buffers, t: np.ndarray, y: np.ndarray, com: np.ndarray,
     backbone: np.ndarray, skin: np.ndarray, skin_force: np.ndarray, submerged: np.ndarray,
     slice_centre: np.ndarray, slice_force: np.ndarray, slice_moment: np.ndarray,
-    slice_area: np.ndarray, slice_length: np.ndarray,
+    slice_area: np.ndarray, slice_length: np.ndarray, contact_point: np.ndarray,
+    contact_normal: np.ndarray, contact_friction: np.ndarray,
 ) -> int:  # fmt: skip
     """Fill the output arrays (T samples) from the states y (T, 2N); returns the index of the
     first sample outside the model's domain, or -1 (buf.info then holds the reason). The
-    slice arrays have S = 0 slices except under the volume law."""
+    slice arrays have S = 0 slices except under the volume law, the contact arrays K = 0
+    contacts except with a ground."""
     N = buf.h.shape[0]
     ws, sk, wat, nr = buf.ws, buf.sk, model.wat, model.n_rings
     mass = model.body.mass
@@ -61,4 +64,12 @@ def sample_outputs(
             slice_moment[i] = hw.moment
             slice_area[i] = hw.area
             slice_length[i] = hw.ds
+        if model.ground.weight.shape[0] > 0:
+            st = contact_state(model.ground, ws, buf.cw, buf.info)
+            if st != OK:
+                buf.info[0] = st
+                return i
+            contact_point[i] = buf.cw.point
+            contact_normal[i] = buf.cw.normal
+            contact_friction[i] = buf.cw.friction
     return -1

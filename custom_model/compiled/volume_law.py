@@ -3,8 +3,8 @@
 The numpy :mod:`custom_model.water.volume` (``hull_section``, ``volume_forces``,
 ``volume_derivatives``) is the specification and the test oracle; these kernels compute the same
 formulas for one slice in scalars, so that both backends' compiled paths call one law: the
-reference's slices (:mod:`custom_model.compiled.hull`) and MuJoCo's chain
-(``softsnake_mj.water.volume_compiled``). See the numpy module for the formulas and
+reference's slices (:mod:`custom_model.compiled.hull`) and MuJoCo's step
+(:mod:`softsnake_mj.law.kernel`). See the numpy module for the formulas and
 docs/volume.md for the derivation of the derivatives.
 """
 
