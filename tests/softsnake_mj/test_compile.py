@@ -1,8 +1,8 @@
-"""The model layout of issue 10: compile_model equals the model of before the split (default
-classes and the scene change no number), the scene includes or wraps the robot and the suite
-only adds to it, one decision of which water acts (the reference's error for a law MuJoCo
-cannot run, RK4 rejected for the points water), the one place that chooses MUJOCO_GL, and a
-light import."""
+"""The model layout: compile_model equals the committed one-file model kept in
+tests/softsnake_mj/data (default classes and the scene change no number), the scene includes
+or wraps the robot and the suite only adds to it, one decision of which water acts (the
+reference's error for a law MuJoCo cannot run, RK4's whole steps), the one place
+that chooses MUJOCO_GL, and a light import."""
 
 from __future__ import annotations
 
@@ -20,7 +20,9 @@ from custom_model import GAIT1, SnakeParams, WaterParams
 from custom_model.scenarios import gait_scenario
 from softsnake_mj import MjcfOptions, build_mjcf, compile_model, simulate
 from softsnake_mj.gl import choose_gl
-from softsnake_mj.model import model_paths, robot_mjcf, scene_mjcf
+from softsnake_mj.law import tables
+from softsnake_mj.law.readout import LawReadout
+from softsnake_mj.model import chain_geometry, model_paths, robot_mjcf, scene_mjcf
 from softsnake_mj.model.assemble import model_tree
 from softsnake_mj.model.compile import resolve
 from softsnake_mj.model.controls import pressure_count
@@ -66,31 +68,46 @@ def _assert_same_pressures_and_drag(old: mujoco.MjModel, new: mujoco.MjModel) ->
         np.testing.assert_allclose(new.geom_size[j], drag_semi_axes(old.geom_size[i, 0]), 1e-11)
 
 
-@pytest.mark.parametrize("water", ["points", "native"])
-def test_compile_model_equals_the_model_before_the_split(water: str) -> None:
-    """The committed MJCF of before the split (one file, no default classes, the scene inside
-    the robot; kept gzipped in tests/softsnake_mj/data) and today's build of its options
-    compile to the same model, every numeric field bit for bit (under "native" all but its
-    support, which is made of actuators now); compile_model is that model with the added
-    mass stripped, autoreset disabled and, under "native", dense Jacobians, nothing else."""
-    old_text = gzip.decompress((DATA / f"soft_snake_{water}_v1.xml.gz").read_bytes()).decode()
+# The mechanism the one-file models in tests/softsnake_mj/data were generated with.
+PLAIN = dict(
+    links_per_module=5, actuation="spatial", integrator="implicitfast", root="tail",
+    transient_substeps=1,
+)  # fmt: skip
+
+
+@pytest.mark.parametrize(("name", "water"), [("points", "law"), ("native", "native")])
+def test_compile_model_equals_the_one_file_model(name: str, water: str) -> None:
+    """The one-file MJCF kept gzipped in tests/softsnake_mj/data (no default classes, the
+    scene inside the robot) and today's build of its options compile to the same model, every
+    numeric field bit for bit (under "native" all but its support, which is made of actuators
+    now; under "law" all but the law's tables, a custom numeric the file did not carry, which
+    are the tables of the chain, resolved by compile_model); compile_model is that model with
+    the added mass stripped, autoreset disabled and, under "native", dense Jacobians."""
+    old_text = gzip.decompress((DATA / f"soft_snake_{name}_v1.xml.gz").read_bytes()).decode()
     old = mujoco.MjModel.from_xml_string(old_text)
-    # the numpy law path: the compiled one only adds its plugin instance to the same model;
-    # the defaults of before the split (issue 12 changed them), at the file's own step
-    # (derive_timestep now also bounds the explicit support damping's rate)
+    # at the file's own step (derive_timestep now also bounds the support damping's rate)
     p, w = SnakeParams(), WaterParams()
-    o = MjcfOptions.legacy(water=water, law_path="numpy", timestep=float(old.opt.timestep))
+    o = MjcfOptions(**PLAIN, water=water, timestep=float(old.opt.timestep))
     new = mujoco.MjModel.from_xml_string(build_mjcf(p, w, o))
     a, b = _numeric_fields(old), _numeric_fields(new)
     assert a.keys() == b.keys()
     support = ("geom_", "site_", "actuator_", "bvh_", "body_bvh", "body_geom", "body_con")
-    for name in a:
+    for field in a:
         # native: the support's contact spheres became sites and actuators (and the actuator
         # sites' ids, wrap_objid, moved): the rest of the model, bit for bit; the pressure
         # actuators and the drag spheres below
-        if water == "native" and name.startswith((*support, "key_ctrl", "wrap_objid")):
+        if water == "native" and field.startswith((*support, "key_ctrl", "wrap_objid")):
             continue
-        np.testing.assert_array_equal(a[name], b[name], err_msg=name)
+        if water == "law" and field.startswith("numeric_"):
+            continue  # the law's tables, below
+        np.testing.assert_array_equal(a[field], b[field], err_msg=field)
+    if water == "law":
+        assert old.nnumeric == 0 and new.nnumeric == 1 and new.nuserdata == tables.N_USERDATA
+        geo = chain_geometry(p, w, o.links_per_module)
+        expected = tables.build(p, w, geo, o.actuation)
+        np.testing.assert_array_equal(tables.find(new), expected)  # 17 digits: exact
+        resolved = tables.find(compile_model(p, w, o))
+        assert resolved[tables.S_RESOLVED] == 1.0 and tables.find(new)[tables.S_RESOLVED] == 0.0
     if water == "native":
         _assert_same_pressures_and_drag(old, new)
     for name in ("timestep", "integrator", "density", "viscosity", "gravity", "disableflags"):
@@ -111,8 +128,11 @@ def test_classes_carry_the_shared_attributes() -> None:
     """The 310 skin sites (the law's models; the native one carries its support sites
     instead), the capsules, joints, tendons and actuators name a class and carry only what
     differs between them (name and position)."""
-    options = MjcfOptions(water="native", actuation="spatial", root="tail")  # spatial tendons
-    points = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), MjcfOptions(water="points")))
+    # spatial tendons (their damping implicit), the native water's support
+    options = MjcfOptions(
+        water="native", actuation="spatial", root="tail", integrator="implicitfast"
+    )
+    points = ET.fromstring(robot_mjcf(SnakeParams(), WaterParams(), MjcfOptions()))
     skin = [s for s in points.iter("site") if s.get("name", "").startswith("skin")]
     assert len(skin) == WaterParams().n_points(SnakeParams().n_modules)
     assert all(set(s.attrib) == {"name", "class", "pos"} for s in skin)
@@ -166,7 +186,7 @@ def test_suite_scene_adds_to_the_scene_without_patching(target: bool) -> None:
     and the CoM-velocity sensor."""
     from softsnake_mj.suite.scene import HIDDEN_GROUP, scene_xml
 
-    p, w, o = SnakeParams(), WaterParams(), MjcfOptions(water="points", timestep=0.01)
+    p, w, o = SnakeParams(), WaterParams(), MjcfOptions(timestep=0.01)
     suite_root = ET.fromstring(scene_xml(p, w, o, target=target))
     from softsnake_mj.suite import scene as suite_scene
 
@@ -199,7 +219,7 @@ def test_suite_scene_adds_to_the_scene_without_patching(target: bool) -> None:
 
 
 def test_volume_water_runs_alike_on_both_backends() -> None:
-    """MuJoCo runs the volume law now (issue 13): from the same floating straight body the law
+    """MuJoCo runs the volume law: from the same floating straight body the law
     at every step samples the reference's slices and forces, and the buoyancy carries the
     weight on both (the start is the reference's floating equilibrium); the native variant runs
     too, without slices. Root "middle" (the links renumbered) samples the same slices, in
@@ -230,31 +250,45 @@ def test_volume_water_runs_alike_on_both_backends() -> None:
     for name in ("slice_centre", "slice_length", "slice_force", "slice_moment"):
         np.testing.assert_allclose(getattr(mid, name)[0], getattr(ref, name)[0], atol=1e-12)
     physics = SnakePhysics.build(water=volume, options=middle)
-    s, _ = physics.kernel.samples(physics.data.ptr)
-    assert s.x.shape == (n_slices, 3) and np.all(np.isfinite(s.x))
+    physics.forward()
+    sl = physics.readout.slices(physics.data.ptr)
+    assert sl["slice_centre"].shape == (n_slices, 3) and np.all(np.isfinite(sl["slice_force"]))
+    # at qpos0, the unextended straight chain: every slice is L0 / slices_per_module long
+    p = scenario.params
+    np.testing.assert_allclose(sl["slice_length"], p.rest_length / volume.slices_per_module)
 
 
 def test_which_water_acts() -> None:
-    """ "none" on either side wins; otherwise MjcfOptions.water says how the law runs."""
-    for law in ("points", "none"):
-        for mode in ("points", "native", "none"):
-            acts = acting_water(WaterParams(model=law), MjcfOptions(water=mode))
-            assert acts == ("none" if "none" in (law, mode) else mode)
+    """The law "none" is no water (under the "law" water; the "native" water of no law is an
+    error naming both fields); otherwise MjcfOptions.water says how the law runs."""
+    for law in ("points", "volume", "none"):
+        for mode in ("law", "native"):
+            water, options = WaterParams(model=law), MjcfOptions(water=mode)
+            if law == "none" and mode == "native":
+                with pytest.raises(ValueError, match="WaterParams.model='none'"):
+                    acting_water(water, options)
+                continue
+            assert acting_water(water, options) == ("none" if law == "none" else mode)
 
 
-def test_rk4_is_rejected_for_the_points_water() -> None:
-    """The points water runs between mj_step1 and mj_step2, which RK4 has not: a clear error
-    naming the field in simulate and in the dm_control physics; the native water (plain
-    mj_step) may still ask for RK4."""
-    from softsnake_mj.physics import SnakePhysics
-
+@pytest.mark.parametrize("water", ["law", "native"])
+def test_rk4_takes_whole_steps(water: str) -> None:
+    """RK4 has no halves to split a step between: the stepper takes whole ``mj_step``s under
+    either water (under the law its kernel scales the points law's support damping where
+    dt x rate would exceed MAX_DAMPING_STEP, as in a batch), bit for bit MuJoCo's own steps;
+    with spatial tendons (explicit damping under RK4) the options raise."""
     scenario = gait_scenario("g", GAIT1, SnakeParams(), WaterParams(), 0.1)
-    with pytest.raises(ValueError, match=r"MjcfOptions\.integrator='RK4'"):
-        simulate(scenario, MjcfOptions(integrator="RK4"))
-    with pytest.raises(ValueError, match=r"MjcfOptions\.integrator='RK4'"):
-        SnakePhysics.build(options=MjcfOptions(integrator="RK4"))
-    snake = SnakeModel.build(scenario, MjcfOptions(integrator="RK4", water="native"))
-    assert snake.model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4  # plain mj_step: fine
+    snake = SnakeModel.build(scenario, MjcfOptions(integrator="RK4", water=water))
+    assert snake.model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4
+    assert snake.stepper.law == (water == "law") and not snake.stepper.split
+    twin = snake.sibling(scenario)
+    for _ in range(3):
+        snake.stepper.step(snake.data)
+        mujoco.mj_step(twin.model, twin.data)
+    np.testing.assert_array_equal(snake.data.qpos, twin.data.qpos)
+    assert np.abs(snake.data.qpos - snake.sibling(scenario).data.qpos).max() > 0  # it moved
+    with pytest.raises(ValueError, match=r"MjcfOptions\.actuation='spatial'.*integrator='RK4'"):
+        MjcfOptions(integrator="RK4", actuation="spatial", water=water)
 
 
 def test_choose_gl_respects_the_users_backend(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -283,9 +317,7 @@ def test_posing_a_trajectory_follows_the_root() -> None:
     """``pose.trajectory_qpos`` poses any layout: with root "middle" (the free joint on the
     middle node, its frame reached through the joints) the posed skin is the tail root's to
     round-off (1e-12 m), for either actuation, at a bent, turned sample."""
-    from softsnake_mj.model import chain_geometry
     from softsnake_mj.pose import trajectory_model, trajectory_qpos
-    from softsnake_mj.water.skin import SkinKernel
 
     traj = simulate(gait_scenario("g", GAIT1, SnakeParams(), WaterParams(), 0.5))
     params, water, links = trajectory_model(traj)
@@ -294,13 +326,17 @@ def test_posing_a_trajectory_follows_the_root() -> None:
     for actuation in ("spatial", "fixed"):
         skins = []
         for root in ("tail", "middle"):
-            o = MjcfOptions(actuation=actuation, root=root, water="none")
+            integrator = "implicitfast" if actuation == "spatial" else "Euler"
+            o = MjcfOptions(
+                links_per_module=links, actuation=actuation, root=root, integrator=integrator
+            )
             m = compile_model(params, water, o)
             d = mujoco.MjData(m)
             d.qpos[:] = trajectory_qpos(traj, i, params, water, links, actuation, root)
             mujoco.mj_kinematics(m, d)
             mujoco.mj_comPos(m, d)
-            skins.append(SkinKernel(m, chain_geometry(params, water, links), water).points(d)[0])
+            readout = LawReadout(m, params, water, chain_geometry(params, water, links), actuation)
+            skins.append(readout.rings(d)[1])
         np.testing.assert_allclose(skins[1], skins[0], rtol=0, atol=1e-12)
 
 

@@ -1,5 +1,5 @@
 """Fixed actuator tendons (``MjcfOptions.actuation="fixed"``), the start's transient refinement
-and the free-space momentum of the chain (issue 12)."""
+and the free-space momentum of the chain."""
 
 from __future__ import annotations
 
@@ -12,14 +12,13 @@ import pytest
 from custom_model import GAIT1, Gait, Scenario, SnakeParams, WaterParams
 from custom_model.scenarios import gait1
 from softsnake_mj import MjcfOptions, compile_model, simulate
+from softsnake_mj.law.readout import LawReadout
 from softsnake_mj.model import (
     chain_geometry,
     qpos_from_reference,
     qvel_from_reference,
     reference_from_qpos,
 )
-from softsnake_mj.options import LEGACY_MECHANISM
-from softsnake_mj.water.skin import SkinKernel
 
 FIXED = dict(links_per_module=5, actuation="fixed", integrator="Euler", timestep=1 / 240)
 
@@ -127,9 +126,13 @@ def free_drift(options: MjcfOptions, ramp_time: float = 0.0, duration: float = 3
     return float(np.linalg.norm(tr.com[-1] - tr.com[0]))
 
 
-# The mechanism before issue 12, where the free-space drift was measured (131 mm in 10 s at
-# 1/240 s, 33 mm at 1/960 s).
-BEFORE = LEGACY_MECHANISM
+# The plain mechanism (spatial tendons, implicitfast, the tail root, no refined start), where
+# the free-space drift was measured (131 mm in 10 s at 1/240 s, 33 mm at 1/960 s). The scenarios
+# of free_drift have no water (WaterParams(model="none")).
+BEFORE = dict(
+    links_per_module=5, actuation="spatial", integrator="implicitfast", root="tail",
+    transient_substeps=1,
+)  # fmt: skip
 
 
 @pytest.mark.parametrize("extra", [BEFORE, {**BEFORE, **FIXED}], ids=["spatial", "fixed"])
@@ -137,8 +140,8 @@ def test_free_space_drift_falls_with_the_step(extra) -> None:
     """The drift is first order in h (measured: 131 mm in 10 s at 1/240 s, 33 mm at 1/960 s):
     halving the step must at least roughly halve it."""
     kw = {k: v for k, v in extra.items() if k != "timestep"}
-    coarse = free_drift(MjcfOptions(**kw, water="none", timestep=1 / 240))
-    fine = free_drift(MjcfOptions(**kw, water="none", timestep=1 / 480))
+    coarse = free_drift(MjcfOptions(**kw, timestep=1 / 240))
+    fine = free_drift(MjcfOptions(**kw, timestep=1 / 480))
     assert coarse > 1e-3  # the effect under test exists at 1/240 s
     assert fine < 0.6 * coarse
 
@@ -146,10 +149,8 @@ def test_free_space_drift_falls_with_the_step(extra) -> None:
 def test_transient_refinement_cuts_the_stepped_on_drift() -> None:
     """The stepped-on drift builds up in the first ~0.25 s of violent joint rates: 16
     substeps there cut it (measured 131 -> 8 mm over 10 s)."""
-    plain = free_drift(MjcfOptions(**{**BEFORE, "timestep": 1 / 240}, water="none"))
-    refined = free_drift(
-        MjcfOptions(**{**BEFORE, "timestep": 1 / 240, "transient_substeps": 16}, water="none")
-    )
+    plain = free_drift(MjcfOptions(**{**BEFORE, "timestep": 1 / 240}))
+    refined = free_drift(MjcfOptions(**{**BEFORE, "timestep": 1 / 240, "transient_substeps": 16}))
     assert refined < 0.15 * plain
 
 
@@ -167,14 +168,15 @@ def test_middle_root_gives_the_same_chain(actuation) -> None:
     qd = rng.normal(scale=0.2, size=p.n_dof)
     out = {}
     for root in ("tail", "middle"):
-        o = MjcfOptions(links_per_module=5, actuation=actuation, root=root)
+        integrator = "implicitfast" if actuation == "spatial" else "Euler"  # implicit tendons
+        o = MjcfOptions(links_per_module=5, actuation=actuation, root=root, integrator=integrator)
         model = compile_model(p, w, o)
         data = mujoco.MjData(model)
         data.qpos[:] = qpos_from_reference(q, p, 5, actuation, root)
         data.qvel[:] = qvel_from_reference(q, qd, p, 5, actuation, root)
         mujoco.mj_forward(model, data)
-        kernel = SkinKernel(model, chain_geometry(p, w, 5), w)
-        x, v = kernel.points(data)
+        readout = LawReadout(model, p, w, chain_geometry(p, w, 5), actuation)
+        _, x, v = readout.rings(data)
         out[root] = (x, v, data.ten_length[:6].copy(), data.subtree_com[1].copy())
         back = reference_from_qpos(data.qpos, p, 5, actuation, root)
         np.testing.assert_allclose(back, q, atol=1e-12)
@@ -188,12 +190,11 @@ def test_middle_root_gives_the_same_chain(actuation) -> None:
 
 @pytest.mark.parametrize("preset", [None, "fast"])
 def test_free_space_drift_targets(preset) -> None:
-    """Issue 12's free-space targets over 10 s at the default options and the fast preset
-    (the reference moves 0.02 mm): at most 2 mm with gait 1 faded in over 2 s, at most 20 mm
-    stepped on (measured at the defaults 0.8 and 7.9 mm, 0.5 and 4.0 mm with the neighbour
-    coupling of before; fast 1.0 and 8.9 mm; 17 and 131 mm with the mechanism before issue
-    12)."""
-    options = MjcfOptions.fast(water="none") if preset else MjcfOptions(water="none")
+    """The free-space targets over 10 s at the default options and the fast preset (the
+    reference moves 0.02 mm): at most 2 mm with gait 1 faded in over 2 s, at most 20 mm
+    stepped on (measured at the defaults 0.8 and 7.9 mm, 0.5 and 4.0 mm with a neighbour
+    coupling; fast 1.0 and 8.9 mm; 17 and 131 mm with the plain mechanism, ``BEFORE``)."""
+    options = MjcfOptions.fast() if preset else MjcfOptions()
     assert free_drift(options, ramp_time=2.0, duration=10.0) <= 2e-3
     assert free_drift(options, ramp_time=0.0, duration=10.0) <= 20e-3
 
@@ -231,7 +232,7 @@ def test_no_square_wave_diverges_on_the_fast_options(freq) -> None:
 @pytest.mark.parametrize("freq", [0.5, 2.0, 5.0, 10.0, 15.0])
 def test_square_waves_inside_the_range_do_not_diverge(freq) -> None:
     """Property (default options, tau = 0): 0 / 3 bar antagonistic square waves at 0.5-15 Hz
-    run 4 s. Before issue 12's defaults (tail root, spatial tendons) 5-15 Hz drove the tail
+    run 4 s. With the plain mechanism (tail root, spatial tendons) 5-15 Hz drove the tail
     link's angular rate past MAX_SPEED (100 rad/s), even without water."""
     run_pressures(square_wave(freq))
 

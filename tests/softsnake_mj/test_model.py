@@ -29,11 +29,11 @@ FLOAT_Z = 0.0114  # m: the reference's floating base height (SPEC facts), a star
 @pytest.mark.parametrize(
     ("n", "links", "coupling", "water"),
     [
-        (1, 2, "equality", "points"),
+        (1, 2, "equality", "law"),
         (2, 3, "free", "native"),
         (3, 5, "equality", "native"),
-        (3, 5, "free", "points"),
-        (4, 8, "equality", "points"),
+        (3, 5, "free", "law"),
+        (4, 8, "equality", "law"),
         (5, 4, "free", "native"),
         (2, 16, "equality", "native"),
     ],
@@ -92,8 +92,10 @@ def test_coordinate_maps(links: int) -> None:
     below it, the tilts of consecutive steps partly cancel)."""
     p = SnakeParams()
     layout = ("spatial", "tail")  # the spatial tendons' chord map, bodies in chain order
-    options = MjcfOptions(links_per_module=links, water="none", actuation="spatial", root="tail")
-    model = mujoco.MjModel.from_xml_string(build_mjcf(p, WaterParams(), options))
+    options = MjcfOptions(
+        links_per_module=links, actuation="spatial", root="tail", integrator="implicitfast"
+    )
+    model = mujoco.MjModel.from_xml_string(build_mjcf(p, WaterParams(model="none"), options))
     data = mujoco.MjData(model)
     rng = np.random.default_rng(links)
     kin = SnakeKinematics(p, np.arange(p.n_modules * links + 1) / links)
@@ -127,7 +129,7 @@ def test_initial_velocity_map() -> None:
     q[3:6] = rng.normal(size=3) * 0.3
     q[6:] = rng.uniform(0.0, 0.05, p.n_actuators)
     qd = rng.normal(size=p.n_dof)
-    model = mujoco.MjModel.from_xml_string(build_mjcf(p, WaterParams(), MjcfOptions(water="none")))
+    model = mujoco.MjModel.from_xml_string(build_mjcf(p, WaterParams(model="none"), MjcfOptions()))
     eps = 1e-6
     qvel = qvel_from_reference(q, qd, p)
     moved = qpos_from_reference(q, p).copy()
@@ -136,13 +138,14 @@ def test_initial_velocity_map() -> None:
     np.testing.assert_allclose((back - q) / eps, qd, rtol=1e-4, atol=1e-4)
 
 
-@pytest.mark.parametrize("water", ["points", "native"])
-def test_committed_models_are_current_and_load(water: str) -> None:
+@pytest.mark.parametrize(("name", "water"), [("points", "law"), ("native", "native")])
+def test_committed_models_are_current_and_load(name: str, water: str) -> None:
     """models/ holds the robot files and the scenes that include them, as generated for the
     defaults; regenerate with ``python -m softsnake_mj --write models/`` when this fails. The
     scene loaded from disk (the include resolved by MuJoCo and by dm_control) compiles to
-    build_mjcf's model."""
-    robot, scene = model_paths(water)
+    build_mjcf's model. The files are named by what they run: the points law itself
+    ("points") and its native approximation."""
+    robot, scene = model_paths(name)
     files = default_models()
     for path in (robot, scene):
         assert path.read_text() == files[path.name], "models/ is stale: python -m softsnake_mj"
@@ -172,12 +175,12 @@ def test_timestep_derivation(links: int) -> None:
     with w^2 = 62 k_w / M, c = 62 c_w / M, = 7.1 ms) and nothing else; under Euler (the
     default) the coupling springs are explicit and may limit it sooner. The rate
     max_b c_w n_b / m_b grows with the links (lighter links, as many keel points per unit
-    length): it is what the compiled plugin reports with the keel rows wet."""
+    length): it is what the law's kernel reports (userdata[U_RATE]) with the keel rows wet."""
+    from softsnake_mj.law.tables import MAX_DAMPING_STEP, U_RATE
     from softsnake_mj.model import derive_timestep, stability_limit
     from softsnake_mj.model.coordinates import floating_qpos
     from softsnake_mj.model.timestep import support_damping_rate
     from softsnake_mj.simulate import SnakeModel
-    from softsnake_mj.water.step import MAX_DAMPING_STEP
 
     p, w, o = SnakeParams(), WaterParams(), MjcfOptions(links_per_module=links)
     model = probe_model(p, w, o, 1e-3)
@@ -193,7 +196,7 @@ def test_timestep_derivation(links: int) -> None:
     snake = SnakeModel.build(Scenario("float", p, w, GAIT1, 0.1), o)
     snake.data.qpos[:] = floating_qpos(p, w, links)  # the keel rows just under the surface
     mujoco.mj_forward(snake.model, snake.data)
-    assert snake.data.plugin_state[0] == pytest.approx(rate, rel=1e-12)
+    assert snake.data.userdata[U_RATE] == pytest.approx(rate, rel=1e-12)
     bound = min(0.5 * limit, MAX_DAMPING_STEP / rate)
     dt = derive_timestep(p, w, o)
     assert dt <= bound and dt > bound * 0.9
@@ -201,22 +204,3 @@ def test_timestep_derivation(links: int) -> None:
     dry_water = dataclasses.replace(w, model="none")
     dry = stability_limit(probe_model(p, dry_water, before, 1e-3), p, dry_water, before)
     assert dry == pytest.approx(0.05)  # the bisection's upper end: no limit without water
-
-
-@pytest.mark.parametrize("root", ["tail", "middle"])
-def test_compiled_skin_points_equal_the_numpy_oracle(root: str) -> None:
-    """SkinKernel.points (numba) and points_numpy give the same positions and velocities at a
-    bent, moving state (the same arithmetic up to summation order: 1e-15 m, 1e-14 m/s)."""
-    from softsnake_mj.simulate import SnakeModel
-
-    sc = Scenario("gait1", SnakeParams(), WaterParams(), GAIT1, 1.0)
-    snake = SnakeModel.build(sc, MjcfOptions(root=root))
-    m, d = snake.model, snake.data
-    for i in range(200):
-        d.ctrl[:] = snake.controls(np.array([i * m.opt.timestep]))[0]
-        mujoco.mj_step(m, d)
-    mujoco.mj_forward(m, d)
-    (x, v), (x0, v0) = snake.kernel.points(d), snake.kernel.points_numpy(d)
-    assert np.abs(v0).max() > 1e-3  # the state moves
-    np.testing.assert_allclose(x, x0, rtol=0, atol=1e-15)
-    np.testing.assert_allclose(v, v0, rtol=0, atol=1e-14)

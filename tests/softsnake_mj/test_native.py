@@ -98,14 +98,14 @@ def test_native_timestep_derivation() -> None:
     points', whose support stays an applied force); "discrete" their stiffness too: no limit
     at all for native, while the points support keeps its explicit limit."""
     p, w = SnakeParams(), WaterParams()
-    points, native = _limit("points", "implicitfast"), _limit("native", "Euler")
+    points, native = _limit("law", "implicitfast"), _limit("native", "Euler")
     assert native == pytest.approx(points, rel=1e-6)
     assert _limit("native", "implicitfast") > 1.1 * points
     cap = p.damping / p.stiffness / RELAXATION_STEPS
     assert SAFETY_NATIVE * native > cap
     assert derive_timestep(p, w, MjcfOptions(water="native")) == pytest.approx(1 / 240, rel=1e-12)
     assert _limit("native", "discrete") == pytest.approx(0.05)  # the bisection's upper end
-    assert _limit("points", "discrete") == pytest.approx(points, rel=1e-6)
+    assert _limit("law", "discrete") == pytest.approx(points, rel=1e-6)
 
 
 def test_discrete_support_floats_at_a_large_step() -> None:
@@ -163,7 +163,7 @@ def test_support_gives_the_laws_resultant_on_a_tilted_float() -> None:
     q0[4], q0[5] = 0.003, 0.01
     scenario = dataclasses.replace(sc, q0=tuple(q0))
     native = SnakeModel.build(scenario, MjcfOptions(water="native"))
-    points = SnakeModel.build(scenario, MjcfOptions(water="points", law_path="numpy"))
+    points = SnakeModel.build(scenario, MjcfOptions())
     m, d = native.model, native.data
     mujoco.mj_forward(m, d)
     force, moment = np.zeros(3), np.zeros(3)
@@ -171,7 +171,7 @@ def test_support_gives_the_laws_resultant_on_a_tilted_float() -> None:
         lift = np.array([0.0, 0.0, d.actuator_force[i]])
         force += lift
         moment += np.cross(d.site_xpos[m.actuator(i).trnid[0]], lift)
-    x = points.kernel.points(points.data)[0].reshape(-1, 3)
+    x = points.readout.rings(points.data)[1]
     assert (x[:, 2] < w.surface_z).sum() == 62  # the keel rows, and only they
     law = PointsLaw(w).forces(x, np.zeros_like(x)).force
     assert force[2] > 1.5 * p.weight  # sunk 1 mm (float: 0.47 mm): the support pushes back

@@ -11,6 +11,7 @@ import pytest
 
 from custom_model import Gait, Scenario, SimulationError, SnakeParams, WaterParams, scenarios
 from softsnake_mj import MjcfOptions, simulate
+from softsnake_mj.law import tables
 from softsnake_mj.model import rest_shape_prediction, stability_limit
 from softsnake_mj.model.assemble import probe_model
 from softsnake_mj.model.root import joint_addresses
@@ -58,10 +59,10 @@ def test_rest_shape_under_constant_pressure(links: int) -> None:
     assert np.all(np.abs(ext - ext_ref - lead_ext) <= 0.1 * lead_ext + 1e-6)
 
 
-@pytest.mark.parametrize("water", ["points", "native"])
+@pytest.mark.parametrize("water", ["law", "native"])
 def test_free_fall_before_contact(water: str) -> None:
     """Until the lowest skin row (r sin 252 deg below the base) reaches the surface at
-    t = sqrt(2 (0.3 - 0.951 r) / g) = 0.242 s, "points" falls freely: semi-implicit Euler
+    t = sqrt(2 (0.3 - 0.951 r) / g) = 0.242 s, the points law falls freely: semi-implicit Euler
     gives exactly z_n = z0 - g dt^2 n (n + 1) / 2, i.e. z0 - g t^2/2 - g t dt / 2. "native"
     has MuJoCo's fluid drag everywhere (no free surface), but its drag needles give a vertical
     motion VERTICAL_DRAG_FRACTION of the keel drag k = 62 C_D rho A / 2 = 3.1 kg/m, so
@@ -75,7 +76,7 @@ def test_free_fall_before_contact(water: str) -> None:
     t, z = tr.t, tr.com[:, 2]
     g, z0 = sc.params.gravity, sc.q0[2]
     assert not tr.submerged.any()
-    if water == "points":
+    if water == "law":
         assert np.all(tr.skin_force == 0.0)
         n = np.rint(t / dt)
         np.testing.assert_allclose(z, z0 - g * dt * dt * n * (n + 1) / 2, atol=1e-12)
@@ -88,7 +89,7 @@ def test_free_fall_before_contact(water: str) -> None:
         assert np.all(np.abs(z - exact) <= g * t * dt / 2 + 1e-9)
 
 
-@pytest.mark.parametrize(("water", "tol"), [("points", 0.005), ("native", 0.02)])
+@pytest.mark.parametrize(("water", "tol"), [("law", 0.005), ("native", 0.02)])
 def test_drop_equilibrium(water: str, tol: float) -> None:
     """After the drop the total vertical water force carries the weight n m g = 2.943 N, and
     the snake floats where the reference does (base z 0.0114 m on the 62 lowest points)."""
@@ -114,15 +115,36 @@ def _swimming_snake(water: str, seconds: float = 0.6) -> SnakeModel:
     return snake
 
 
+def _law_qfrc(snake: SnakeModel) -> np.ndarray:
+    """What the law's callback adds to qfrc_passive at the state (with the law, less with the
+    tables' law switched off)."""
+    m, d = snake.model, snake.data
+    tab = tables.find(m)
+    mujoco.mj_forward(m, d)
+    with_law = d.qfrc_passive.copy()
+    code = tab[tables.S_LAW]
+    tab[tables.S_LAW] = -1.0
+    try:
+        mujoco.mj_forward(m, d)
+        without = d.qfrc_passive.copy()
+    finally:
+        tab[tables.S_LAW] = code
+        mujoco.mj_forward(m, d)
+    return with_law - without
+
+
 def test_points_forces_follow_the_law() -> None:
     """Mid-swim, the per-point forces are SPEC 4 on the points' positions and velocities
-    (evaluated here independently), the body wrenches MuJoCo receives add up to them, and the
+    (evaluated here independently), the generalised force MuJoCo receives on the free joint
+    adds up to them (world force; moment about the root body's origin, in its frame), and the
     reported velocities are the time derivative of the reported positions."""
-    snake = _swimming_snake("points")
+    snake = _swimming_snake("law")
     m, d, w = snake.model, snake.data, snake.scenario.water
-    mujoco.mj_fwdPosition(m, d)
-    mujoco.mj_fwdVelocity(m, d)
-    x, v, force, sub = snake.kernel.point_forces(d)
+    mujoco.mj_forward(m, d)
+    # floating at the derived step: the callback applies the law unscaled
+    assert d.userdata[tables.U_RATE] * m.opt.timestep <= tables.MAX_DAMPING_STEP
+    _, x, v = snake.readout.rings(d)
+    force, sub = snake.readout.point_forces(x, v)
     assert sub.sum() >= 40
     # Independent evaluation of SPEC 4.
     expected = np.zeros_like(x)
@@ -134,12 +156,14 @@ def test_points_forces_follow_the_law() -> None:
         expected[i] = drag + np.array([0.0, 0.0, support])
     np.testing.assert_allclose(force, expected, rtol=1e-12, atol=1e-15)
     assert np.abs(force[:, :2]).max() > 1e-6  # the swimming drag is non-zero
-    # The applied wrenches: same total force and moment about the origin.
-    snake.kernel.step_forces(d)
-    xfrc = d.xfrc_applied[1:]
-    np.testing.assert_allclose(xfrc[:, :3].sum(0), force.sum(0), rtol=1e-10, atol=1e-14)
-    moment = np.cross(d.xipos[1:], xfrc[:, :3]).sum(0) + xfrc[:, 3:].sum(0)
-    np.testing.assert_allclose(moment, np.cross(x, force).sum(0), rtol=1e-10, atol=1e-14)
+    # The applied generalised force on the free joint: the same total force and moment (the
+    # free joint has no spring or damper, so its passive force is the law's alone).
+    qfrc = _law_qfrc(snake)
+    root = m.jnt_bodyid[0]
+    np.testing.assert_allclose(qfrc[:3], force.sum(0), rtol=1e-10, atol=1e-14)
+    moment = d.xmat[root].reshape(3, 3) @ qfrc[3:6]
+    expected_moment = np.cross(x - d.xpos[root], force).sum(0)
+    np.testing.assert_allclose(moment, expected_moment, rtol=1e-10, atol=1e-14)
     # Velocities: central difference of the positions along qvel (the blend of the two
     # bodies' rigid velocities is exact at nodes and off by O(h theta') between them:
     # 2 % of the largest point speed bounds it at N = 5).
@@ -150,7 +174,7 @@ def test_points_forces_follow_the_law() -> None:
         d.qpos[:] = q0
         mujoco.mj_integratePos(m, d.qpos, qv, sign * eps)
         mujoco.mj_fwdPosition(m, d)
-        pos.append(snake.kernel.points(d)[0].reshape(-1, 3))
+        pos.append(snake.readout.rings(d)[1])
     d.qpos[:] = q0
     fd = (pos[0] - pos[1]) / (2 * eps)
     assert np.abs(fd - v).max() <= 0.02 * np.abs(v).max()
@@ -174,10 +198,10 @@ def test_native_forces_are_mujocos() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("water", ["points", "native"])
+@pytest.mark.parametrize("water", ["law", "native"])
 def test_gaits_stay_finite(water: str) -> None:
     """Both paper gaits at the default step without NaN (Trajectory rejects non-finite data):
-    the full 3 periods for "points", one period for the slower "native"."""
+    the full 3 periods for the law, one period for the slower "native"."""
     for make in (scenarios.gait1, scenarios.gait2):
         sc = make()
         if water == "native":
@@ -210,7 +234,7 @@ def test_equality_coupling_keeps_modules_even() -> None:
     """During gait 1, once the start's violent joint rates have decayed (from 0.5 s), the
     modal coupling holds each module's hinges within 0.1 % of the largest hinge angle
     (measured 0.008 %, 0.0035 % from 1 s on; 0.23 % in the first 0.25 s at 10 links, where
-    the neighbour coupling of before left 9 % and 0.4 % after 0.5 s) and its slides within
+    a neighbour coupling leaves 9 % and 0.4 % after 0.5 s) and its slides within
     1 um (measured 0.03 um); "free" coupling has no stiffness against uneven bending and
     spreads a thousand times wider (measured 10 %), which is what the coupling is for."""
     spreads = {}
@@ -240,13 +264,13 @@ def test_equality_coupling_keeps_modules_even() -> None:
 def test_points_drop_lands_without_a_numerical_bounce() -> None:
     """At the default step the drop reaches the water at 2.4 m/s and wets up to ~10 points per
     link at once: explicit support damping would reverse the heave (dt c_w n / m > 1) and bounce
-    the snake ~15 cm back up (measured before substepping). With the splash substepped, the
+    the snake ~15 cm back up (measured without the split). With the splash substepped, the
     CoM height follows the reference's (solved implicitly) everywhere within 6 mm: twice the
     free-fall lead g dt t / 2 = 3.3 mm of MuJoCo's first-order step at impact (t = 0.2 s)."""
     from custom_model.simulate import simulate as reference
 
     sc = scenarios.drop(duration=1.0)
     ref = reference(sc)
-    mj = simulate(sc, MjcfOptions(water="points"))
+    mj = simulate(sc, MjcfOptions())
     assert np.abs(mj.com[:, 2] - ref.com[:, 2]).max() < 6e-3
     assert mj.com[-1, 2] == pytest.approx(ref.com[-1, 2], abs=1e-5)

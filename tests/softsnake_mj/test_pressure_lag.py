@@ -32,7 +32,7 @@ def step_scenario(tau: float, duration: float = 0.5, water: str = "none") -> Sce
 
 
 def test_no_lag_no_actuator_state():
-    """tau = 0: plain force actuators (no act), the same model as before the lag existed."""
+    """tau = 0: plain force actuators (no act); tau > 0 adds one filter state per actuator."""
     model = compile_model(SnakeParams(), WaterParams(), MjcfOptions())
     assert model.na == 0
     lagged = compile_model(SnakeParams(pressure_time_constant=TAU), WaterParams(), MjcfOptions())
@@ -40,11 +40,11 @@ def test_no_lag_no_actuator_state():
     np.testing.assert_allclose(lagged.actuator_dynprm[:, 0], TAU)
 
 
-@pytest.mark.parametrize("water", ["points", "none"])
-def test_step_response_is_first_order(water):
+@pytest.mark.parametrize(("law", "water"), [("points", "law"), ("none", "none")])
+def test_step_response_is_first_order(law, water):
     """act(t) = STEP (1 - exp(-t / tau)) within 1 % of the step."""
-    s = step_scenario(TAU, water=water)
-    traj = simulate(s, MjcfOptions(water=water))
+    s = step_scenario(TAU, water=law)
+    traj = simulate(s, MjcfOptions())
     assert traj.metadata["solver"]["water"] == water
     expected = STEP * (1.0 - np.exp(-traj.t / TAU))
     np.testing.assert_allclose(traj.pressure, expected[:, None] * np.ones(6), atol=0.01 * STEP)
@@ -67,7 +67,7 @@ def test_lag_matches_reference_body():
     from custom_model.simulate import simulate as reference
 
     s = step_scenario(TAU, 0.4)
-    mj = simulate(s, MjcfOptions(water="none"))
+    mj = simulate(s, MjcfOptions())
     ref = reference(s)
     final = ref.extension[-1].mean()
     err = np.abs(mj.extension.mean(axis=1) - ref.extension.mean(axis=1)).max()

@@ -15,10 +15,10 @@ import pytest
 import softsnake_mj
 from custom_model import WaterParams, scenarios, simulate
 from softsnake_mj import MjcfOptions, render, suite
-from softsnake_mj.model import chain_geometry
+from softsnake_mj.law.readout import LawReadout
+from softsnake_mj.model import chain_geometry, prepare
 from softsnake_mj.pose import pose_actuation
 from softsnake_mj.suite.scene import TOP_OFFSET, scene_xml
-from softsnake_mj.water.skin import SkinKernel
 
 SMALL = (160, 120)  # px: small frames keep the tests fast (the CPU renderer's cost ~ pixels)
 
@@ -55,18 +55,19 @@ def red_pixels(frame: np.ndarray) -> int:
 
 def _posed_skin(traj, links: int) -> tuple[np.ndarray, np.ndarray]:
     params, water, _ = render.trajectory_model(traj)
-    xml = scene_xml(params, water, MjcfOptions(links_per_module=links, timestep=0.01))
-    m = mujoco.MjModel.from_xml_string(xml)
+    options = MjcfOptions(links_per_module=links, timestep=0.01)
+    m = prepare(mujoco.MjModel.from_xml_string(scene_xml(params, water, options)))
     d = mujoco.MjData(m)
-    kernel = SkinKernel(m, chain_geometry(params, water, links), water)
+    geo = chain_geometry(params, water, links)
+    readout = LawReadout(m, params, water, geo, options.actuation)
     skin_err, backbone_err = [], []
     for i in range(len(traj)):
         d.qpos[:] = render.trajectory_qpos(traj, i, params, water, links, pose_actuation(traj))
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)
-        pts, _ = kernel.points(d)
-        skin_err.append(np.linalg.norm(pts.reshape(-1, 3) - traj.skin[i], axis=1).max())
-        backbone_err.append(np.linalg.norm(kernel.ring_centres(d) - traj.backbone[i], axis=1).max())
+        centres, pts, _ = readout.rings(d)
+        skin_err.append(np.linalg.norm(pts - traj.skin[i], axis=1).max())
+        backbone_err.append(np.linalg.norm(centres - traj.backbone[i], axis=1).max())
     return np.array(skin_err), np.array(backbone_err)
 
 
@@ -90,7 +91,7 @@ def test_posing_a_mujoco_trajectory_reproduces_its_skin(mujoco_traj):
     trajectory differs from its chain only where the coupling lets a module's joints differ:
     by the uneven load over the modal coupling's stiffness k_c (every uneven mode of a module
     at k_c), largest in the stepped-on start's lunge (measured 0.26 mm at t = 1/30 s, where
-    the neighbour coupling of before, whose smooth uneven mode is ~pi^2 / N^2 as stiff, left
+    a neighbour coupling, whose smooth uneven mode is ~pi^2 / N^2 as stiff, left
     4.9 mm). Bounds: 0.5 mm (4 % of the radius) in the start; once its joint rates have
     decayed (0.3 s) what is left follows the gait's loads: below 0.05 mm, halved by 1 s,
     below 10 um at 1.5 s (measured 11, 2.7 and 1.3 um)."""

@@ -24,12 +24,14 @@ def _gait(delta: float, duration: float = 0.6):
     ("options", "atol", "force_atol"),
     [
         (MjcfOptions(water="native", transient_substeps=1), 0.0, 0.0),
-        (MjcfOptions(), 0.0, 0.0),  # the points plugin, the start refined: no constraint solve
+        # the law in MuJoCo's callback, the start refined: no constraint solve; at the derived
+        # step the floating snake never needs a split, which a batch cannot take
+        (MjcfOptions(), 0.0, 0.0),
         # The refined start is a second rollout call; the native support is actuators (no
         # constraint solve, no warmstart to carry over): the same floats.
         (NATIVE, 0.0, 0.0),
     ],
-    ids=["native", "points-plugin", "native-refined-start"],
+    ids=["native", "law", "native-refined-start"],
 )
 def test_batch_reproduces_simulate_bit_for_bit(options, atol, force_atol):
     """Same compiled model, initial state, controls and step count as ``simulate``: every
@@ -50,8 +52,6 @@ def test_batch_reproduces_simulate_bit_for_bit(options, atol, force_atol):
 
 
 def test_what_cannot_be_batched_is_a_clear_error():
-    with pytest.raises(ValueError, match=r"options.water must be one of \('native', 'none'\)"):
-        rollout([_gait(0.3)], MjcfOptions(water="points", law_path="numpy"))
     with pytest.raises(ValueError, match="share one duration"):
         rollout([_gait(0.3), _gait(0.3, duration=0.9)], NATIVE)
     with pytest.raises(ValueError, match="threads must be an integer >= 1"):

@@ -1,4 +1,5 @@
-"""The dm_control suite task: dm_env conformance, determinism, substep water, rewards."""
+"""The dm_control suite task: dm_env conformance, determinism, substep water, the refined
+start, rewards."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from dm_env import test_utils
 
 from custom_model import scenarios
 from softsnake_mj import MjcfOptions, suite
+from softsnake_mj.law import kernel, tables
 from softsnake_mj.physics import SnakePhysics
 from softsnake_mj.simulate import SnakeModel
 
@@ -26,7 +28,7 @@ def _load(task: str, **kwargs):
 
 class _Conformance(test_utils.EnvironmentTestMixin):
     task = "swim"
-    water = "points"
+    water = "law"
 
     def make_object_under_test(self):
         return _load(self.task, water=self.water)
@@ -90,10 +92,12 @@ def test_episode_length_and_step_types():
     assert math.isclose(env.physics.time(), 0.4, rel_tol=1e-9)
 
 
-@pytest.mark.parametrize("water", ["points", "native", "volume"])
+@pytest.mark.parametrize(
+    ("law", "water"), [("points", "law"), ("points", "native"), ("volume", "law")]
+)
 @pytest.mark.parametrize("task", ["swim", "swim_to_target"])
-def test_random_policy_episode_stays_finite(task, water):
-    env = _load(task, water=water, time_limit=2.0, random=5)
+def test_random_policy_episode_stays_finite(task, law, water):
+    env = _load(task, law=law, water=water, time_limit=2.0, random=5)
     spec = env.action_spec()
     rng = np.random.default_rng(11)
     ts = env.reset()
@@ -105,10 +109,11 @@ def test_random_policy_episode_stays_finite(task, water):
     assert np.all(np.isfinite(env.physics.data.qpos))
     # Still afloat: the CoM stays within a body radius of the water surface.
     assert abs(env.physics.com_position()[2]) < 0.0125
-    assert env.physics.config.water.model == ("volume" if water == "volume" else "points")
+    assert env.physics.config.water.model == law
+    assert env.physics.config.options.water == water
 
 
-def _episode(task: str, seed: int, water: str = "points") -> tuple[list, np.ndarray]:
+def _episode(task: str, seed: int, water: str = "law") -> tuple[list, np.ndarray]:
     env = _load(task, water=water, time_limit=1.0, random=seed)
     spec = env.action_spec()
     rng = np.random.default_rng(99)
@@ -120,7 +125,7 @@ def _episode(task: str, seed: int, water: str = "points") -> tuple[list, np.ndar
     return steps, env.physics.data.qpos.copy()
 
 
-@pytest.mark.parametrize("water", ["points", "native"])
+@pytest.mark.parametrize("water", ["law", "native"])
 def test_same_seed_same_episode_bit_for_bit(water):
     a, qa = _episode("swim_to_target", 7, water)
     b, qb = _episode("swim_to_target", 7, water)
@@ -136,38 +141,82 @@ def test_same_seed_same_episode_bit_for_bit(water):
     assert not np.array_equal(qa[3:7], qc[3:7])
 
 
-def test_water_acts_at_every_physics_substep():
-    """The suite's physics steps exactly as ``SnakeModel.advance`` (the MuJoCo backend's loop,
-    mj_step1 -> points water -> mj_step2 at every step) given the same pressures held over
-    each 1/30 s control step: same numbers bit for bit. Applying the water once per control
-    step instead (the forces of the first substep held) gives another state (measured: the
-    stale support springs diverge within 0.85 s)."""
+def _suite_and_snake(law: str = "points", water: str = "law"):
+    """The swim task (pressures in bar, no lag) and a SnakeModel of gait 1 on the same law and
+    water, both at gait 1's start."""
+    from custom_model import WaterParams
+
     sc = scenarios.gait1(duration=1.0)
-    env = _load("swim", time_limit=1.0, action_units="bar", pressure_time_constant=0.0)
+    sc = scenarios.gait_scenario("g", sc.gait, sc.params, WaterParams(model=law), 1.0)
+    env = _load(
+        "swim", law=law, water=water, time_limit=1.0, action_units="bar",
+        pressure_time_constant=0.0,
+    )  # fmt: skip
     env.reset()
     env.task.heading = 0.0  # the scenario's heading, the rest of the start unchanged
-    env.physics.data.qpos[:] = SnakeModel.build(sc).data.qpos
+    snake = SnakeModel.build(sc, MjcfOptions(water=water))
+    env.physics.data.qpos[:] = snake.data.qpos
     env.physics.forward()
-    snake = SnakeModel.build(sc, MjcfOptions())  # the suite's default path: the plugin
     np.testing.assert_array_equal(env.physics.data.qpos, snake.data.qpos)
+    return env, snake
+
+
+def test_water_acts_at_every_physics_substep():
+    """The suite's physics steps exactly as the MuJoCo backend's stepper (``Stepper.run``: the
+    refined start's substeps, then mj_step1 -> the law in MuJoCo's callback -> mj_step2 at
+    every step) given the same pressures held over each 1/30 s control step: the same numbers
+    bit for bit. Applying the law's force once per control step instead (the callback's
+    generalised force of the control step's first state, held in qfrc_applied with the law
+    switched off) gives another state (measured: the stale support springs diverge within
+    0.85 s)."""
+    env, snake = _suite_and_snake()
     n_sub = round(env.control_timestep() / env.physics.timestep())
     actions = snake.controls(np.arange(30) / 30.0)
     for k, action in enumerate(actions):
         env.step(action)
-        snake.advance(np.repeat(action[None], n_sub, axis=0), k / 30.0)
+        snake.stepper.run(snake.data, np.repeat(action[None], n_sub, axis=0), k * n_sub)
     np.testing.assert_array_equal(env.physics.data.qpos, snake.data.qpos)
     np.testing.assert_array_equal(env.physics.data.qvel, snake.data.qvel)
 
-    held = SnakeModel.build(sc, MjcfOptions(law_path="numpy"))  # the kernel's forces, held
+    held = snake.sibling(snake.scenario)
     m, d = held.model, held.data
-    for action in actions:
-        d.ctrl[:] = action
-        mujoco.mj_step1(m, d)
-        held.kernel.step_forces(d)  # once per control step, then held
-        mujoco.mj_step2(m, d)
-        for _ in range(n_sub - 1):
-            mujoco.mj_step(m, d)  # xfrc_applied persists: the stale forces
+    tab = tables.find(m)
+    code = tab[tables.S_LAW]
+    try:
+        for action in actions:
+            d.ctrl[: len(action)] = action
+            tab[tables.S_LAW] = code
+            mujoco.mj_forward(m, d)
+            with_law = d.qfrc_passive.copy()
+            tab[tables.S_LAW] = -1.0  # the law off: its force of this state held below
+            mujoco.mj_forward(m, d)
+            d.qfrc_applied[:] = with_law - d.qfrc_passive
+            for _ in range(n_sub):
+                mujoco.mj_step(m, d)
+    finally:
+        tab[tables.S_LAW] = code
     assert not np.allclose(d.qpos, snake.data.qpos, atol=1e-6)  # NaN also counts as different
+
+
+@pytest.mark.parametrize(("law", "water"), [("volume", "law"), ("points", "native")])
+def test_the_suite_steps_as_the_stepper(law, water):
+    """The volume law and the native water too: the suite's physics and ``Stepper.run`` with
+    the commands held, bit for bit over the refined start and beyond (1 s: the start's 0.25 s
+    at dt / 16, then the plain steps). Without the refined start (``Stepper.advance``) the
+    first control step already ends elsewhere: the physics applies it."""
+    env, snake = _suite_and_snake(law, water)
+    n_sub = round(env.control_timestep() / env.physics.timestep())
+    assert 0 < snake.stepper.transient_steps() < 30 * n_sub
+    plain = snake.sibling(snake.scenario)
+    actions = snake.controls(np.arange(30) / 30.0)
+    for k, action in enumerate(actions):
+        env.step(action)
+        snake.stepper.run(snake.data, np.repeat(action[None], n_sub, axis=0), k * n_sub)
+        if k == 0:
+            plain.stepper.advance(plain.data, np.repeat(action[None], n_sub, axis=0), 0.0)
+            assert not np.array_equal(plain.data.qpos, env.physics.data.qpos)
+    np.testing.assert_array_equal(env.physics.data.qpos, snake.data.qpos)
+    np.testing.assert_array_equal(env.physics.data.qvel, snake.data.qvel)
 
 
 def test_initial_state_is_the_floating_start_turned_by_the_seeded_heading():
@@ -176,7 +225,7 @@ def test_initial_state_is_the_floating_start_turned_by_the_seeded_heading():
     heading, goal = env.task.heading, env.task.goal
     assert abs(goal - heading) <= 0.5 and goal != heading
     phys = env.physics
-    backbone = phys.kernel.ring_centres(phys.data.ptr)
+    backbone = phys.readout.rings(phys.data.ptr)[0]
     d = backbone[-1] - backbone[0]
     assert math.isclose(math.atan2(d[1], d[0]), heading, abs_tol=1e-9)  # straight, turned
     z0 = scenarios.gait1().q0[2]
@@ -247,13 +296,14 @@ def test_swim_to_target_places_the_target_and_observes_it_in_the_head_frame():
     env = _load("swim_to_target", random=3)
     ts = env.reset()
     phys = env.physics
-    head = phys.kernel.ring_centres(phys.data.ptr)[-1]
+    head = phys.readout.rings(phys.data.ptr)[0][-1]
     target = phys.named.data.mocap_pos["target"].copy()
     # The rendered marker is there too (the geom follows the mocap body).
     np.testing.assert_array_equal(phys.named.data.geom_xpos["target"], target)
     dist = float(np.hypot(*(target[:2] - head[:2])))
     assert 0.1 <= dist <= 0.3
-    rot = phys.data.xmat[phys.kernel.nb].reshape(3, 3)
+    head_link = f"link{phys.readout.n_rings - 1}"  # the ring centres are the nodes here
+    rot = phys.named.data.xmat[head_link].reshape(3, 3)
     np.testing.assert_allclose(rot @ ts.observation["to_target"] + head, target, atol=1e-12)
     # Holding still earns nothing outside the disc; inside it the reward is the rate factor.
     ts = env.step(np.zeros(6))
@@ -270,6 +320,10 @@ def test_bad_arguments_are_clear_errors():
         suite.load("soft_snake", "run")
     with pytest.raises(ValueError, match="water must be one of"):
         _load("swim", water="mud")
+    with pytest.raises(ValueError, match="law must be one of"):
+        _load("swim", law="mud")
+    with pytest.raises(ValueError, match=r"water='volume' names the law 'volume'.*law='none'"):
+        _load("swim", law="none", water="volume")
     with pytest.raises(ValueError, match="links_per_module"):
         _load("swim", links_per_module=1)
     with pytest.raises(ValueError, match="target_speed"):
@@ -300,40 +354,29 @@ def test_links_per_module_and_copy():
     np.testing.assert_array_equal(twin.data.qpos, env.physics.data.qpos)
 
 
-def test_law_path_reaches_the_model():
-    """The default ``law_path="plugin"`` builds the compiled "points" law into the suite's
-    model (a MuJoCo plugin: no Python per physics step); ``law_path="numpy"`` keeps the numpy
-    law (its oracle) in Python."""
-    assert _load("swim", law_path="numpy").physics.model.ptr.nplugin == 0
+def test_the_law_reaches_the_model():
+    """The suite's "law" water carries the law's tables in its model, resolved (the law acts
+    inside MuJoCo's step, the compiled callback installed); the "native" water carries none."""
     env = _load("swim")
-    if env.physics.model.ptr.nplugin == 0:
-        pytest.skip("the compiled plugin could not be built here (MuJoCo fell back to numpy)")
+    model = env.physics.model.ptr
+    found = tables.find(model)
+    assert found is not None and found[tables.S_RESOLVED] == 1.0
+    assert found[tables.S_LAW] == kernel.POINTS and kernel.installed()
+    assert tables.find(_load("swim", water="native").physics.model.ptr) is None
     ts = env.reset()
     for _ in range(5):
         ts = env.step(np.zeros(6))
     assert all(np.all(np.isfinite(v)) for v in ts.observation.values())
+    assert env.physics.data.userdata[tables.U_STATUS] == 0.0
 
 
-def test_the_compiled_law_steps_the_suite_as_simulate():
-    """With ``law_path="plugin"`` the suite's physics splits the same steps as
-    ``SnakeModel.advance`` (the plugin's damping rate, ``water.step.finish_plugin_step``):
-    the same numbers bit for bit."""
-    sc = scenarios.gait1(duration=1.0)
-    env = _load(
-        "swim", time_limit=1.0, action_units="bar", pressure_time_constant=0.0, law_path="plugin"
-    )
-    env.reset()
-    env.task.heading = 0.0
-    snake = SnakeModel.build(sc, MjcfOptions(law_path="plugin"))
-    assert env.physics.model.ptr.nplugin == 1 and snake.in_plugin
-    env.physics.data.qpos[:] = snake.data.qpos
-    env.physics.forward()
-    n_sub = round(env.control_timestep() / env.physics.timestep())
-    for k, action in enumerate(snake.controls(np.arange(30) / 30.0)):
-        env.step(action)
-        snake.advance(np.repeat(action[None], n_sub, axis=0), k / 30.0)
-    np.testing.assert_array_equal(env.physics.data.qpos, snake.data.qpos)
-    np.testing.assert_array_equal(env.physics.data.qvel, snake.data.qvel)
+@pytest.mark.parametrize("law", ["points", "volume"])
+def test_the_old_water_words_warn_and_name_the_law(law):
+    """``water="points"`` or ``"volume"`` (the law executed at every step) is still accepted:
+    law=that, water="law", with a DeprecationWarning."""
+    with pytest.warns(DeprecationWarning, match=f"law={law!r}, water='law'"):
+        env = _load("swim", water=law)
+    assert env.physics.config.water.model == law and env.physics.config.options.water == "law"
 
 
 @pytest.mark.parametrize("task", ["swim", "swim_to_target"])
@@ -346,8 +389,7 @@ def test_fast_options_start_at_the_same_reference_pose(task):
     # The same links on both (MjcfOptions() now has 10, fast() 5): the joint layouts compare.
     envs = [_load(task, links_per_module=fast.links_per_module), _load(task, mjcf_options=fast)]
     o = envs[1].physics.config.options
-    assert (o.actuation, o.root, o.integrator, o.water) == ("fixed", "middle", "Euler", "points")
-    assert envs[0].physics.config.options.law_path == "plugin"  # the suite's default path
+    assert (o.actuation, o.root, o.integrator, o.water) == ("fixed", "middle", "Euler", "law")
     obs = [env.reset().observation for env in envs]
     a, b = (env.physics for env in envs)
     assert b.model.body("link0").id != 1  # the links are renumbered: the test can fail

@@ -1,6 +1,6 @@
 """The tasks reward swimming, not exploiting: a seeded random policy earns under 10 % of the
-maximum return (one reward per step) on every water, each water's fastest serpentine wave (its
-target speed's) most of it, and the rate factor takes a jerky command's reward away. Full
+maximum return (one reward per step) on every law and water, each law's fastest serpentine wave
+(its target speed's) most of it, and the rate factor takes a jerky command's reward away. Full
 default episodes (30 s, 900 control steps)."""
 
 from __future__ import annotations
@@ -43,27 +43,29 @@ def _wave(omega: float, delta: float = math.pi / 8):
     return policy
 
 
-@pytest.mark.parametrize("water", ["points", "native", "volume"])
+@pytest.mark.parametrize(
+    ("law", "water"), [("points", "law"), ("points", "native"), ("volume", "law")]
+)
 @pytest.mark.parametrize("task", ["swim", "swim_to_target"])
-def test_random_policy_earns_under_ten_percent(task, water):
-    """Measured (docs/suite.md, seeds 0-19, volume 0-15): mean 3.0 % (max 6.0 %) on "points"
-    and "native" swim, 4.0 % (max 8.8 %) on swim_to_target; "volume" 1.1 % (max 3.7 %) and
-    0.6 %. The bound is the issue's."""
-    env = suite.load("soft_snake", task, task_kwargs={"random": 1, "water": water})
+def test_random_policy_earns_under_ten_percent(task, law, water):
+    """Measured (docs/suite.md, seeds 0-19, volume 0-15): mean 3.0 % (max 6.0 %) on the points
+    law and its native water's swim, 4.0 % (max 8.8 %) on swim_to_target; the volume law 1.1 %
+    (max 3.7 %) and 0.6 %. The bound is 10 %."""
+    kwargs = {"random": 1, "law": law, "water": water}
+    env = suite.load("soft_snake", task, task_kwargs=kwargs)
     assert _fraction(env, _random(1)) < 0.10
 
 
-@pytest.mark.parametrize("water", ["points", "volume"])
-def test_good_gaits_earn_what_random_actions_cannot(water):
-    """Each water's target speed is its fastest wave's (TARGET_GAITS: "points" omega = 2 rad/s,
-    delta = pi/8, 5.6 mm/s; "volume" omega = 5 rad/s, delta = pi/2, 168 mm/s): that wave earns
-    most of the maximum; gait 1 (omega = 0.5 rad/s, delta = pi/8) a fraction of it, still more
-    than random actions."""
-    env = suite.load(
-        "soft_snake", "swim", task_kwargs={"random": 0, "heading_range": 0.0, "water": water}
-    )
-    assert env.task.target_speed == TARGET_SPEEDS[water]
-    fast, gait1 = _fraction(env, _wave(*TARGET_GAITS[water])), _fraction(env, _wave(0.5))
+@pytest.mark.parametrize("law", ["points", "volume"])
+def test_good_gaits_earn_what_random_actions_cannot(law):
+    """Each law's target speed is its fastest wave's (TARGET_GAITS: "points" omega = 2 rad/s,
+    delta = pi/8, 5.6 mm/s; "volume" omega = 5 rad/s, delta = pi/2, 168 mm/s), on the law
+    water: that wave earns most of the maximum; gait 1 (omega = 0.5 rad/s, delta = pi/8) a
+    fraction of it, still more than random actions."""
+    kwargs = {"random": 0, "heading_range": 0.0, "law": law, "water": "law"}
+    env = suite.load("soft_snake", "swim", task_kwargs=kwargs)
+    assert env.task.target_speed == TARGET_SPEEDS[(law, "law")]
+    fast, gait1 = _fraction(env, _wave(*TARGET_GAITS[law])), _fraction(env, _wave(0.5))
     rand = _fraction(env, _random(0))
     assert fast > 0.7
     assert rand < gait1 < fast

@@ -1,7 +1,7 @@
 """Robust under every allowed action: antagonistic 0/3-bar square waves from 0.5 to 15 Hz and
-uniformly random actions, on every water the suite offers and a spread of link counts, run
-without divergence with the tasks' pressure lag (tau = 0.2 s). Measured before the lag
-(docs/suite.md): on "points" water 5-15 Hz square waves diverged within 1.9-4.7 s for 3, 5
+uniformly random actions, on every law and water the suite offers and a spread of link counts,
+run without divergence with the tasks' pressure lag (tau = 0.2 s). Measured without the lag
+(docs/suite.md): on the points law 5-15 Hz square waves diverged within 1.9-4.7 s for 3, 5
 and 8 links; the episodes here are 5 s."""
 
 from __future__ import annotations
@@ -16,17 +16,15 @@ from softsnake_mj import suite
 pytestmark = pytest.mark.slow
 
 FREQUENCIES = (0.5, 2.0, 5.0, 8.0, 15.0)  # Hz
-LINKS = (2, 3, 5, 8)  # of the suite's [2, 32]: the issue's 3, 5, 8 and the coarsest
-WATERS = ("points", "native", "volume")
+LINKS = (2, 3, 5, 8)  # of the suite's [2, 32]: 3, 5, 8 and the coarsest
+WATERS = (("points", "law"), ("points", "native"), ("volume", "law"))  # (law, water)
 ANTAGONIST = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])  # actuator 1 full, 2 empty, swapped
 
 
-def _episode(water: str, links: int, policy) -> tuple:
-    env = suite.load(
-        "soft_snake",
-        "swim",
-        task_kwargs={"water": water, "links_per_module": links, "time_limit": 5.0, "random": 0},
-    )
+def _episode(water: tuple[str, str], links: int, policy) -> tuple:
+    law, mode = water
+    kwargs = {"law": law, "water": mode, "links_per_module": links, "time_limit": 5.0}
+    env = suite.load("soft_snake", "swim", task_kwargs={**kwargs, "random": 0})
     ts = env.reset()
     act = [env.physics.data.act.copy()]
     while not ts.last():
@@ -43,7 +41,7 @@ def _square(f: float):
 
 
 @pytest.mark.parametrize("links", LINKS)
-@pytest.mark.parametrize("water", WATERS)
+@pytest.mark.parametrize("water", WATERS, ids=["/".join(w) for w in WATERS])
 def test_square_waves_and_random_actions_do_not_diverge(water, links):
     rng = np.random.default_rng(links)
     policies = [_square(f) for f in FREQUENCIES] + [lambda env: rng.uniform(-1.0, 1.0, 6)]

@@ -1,14 +1,13 @@
 """The "volume" law (SPEC 4b) on the MuJoCo chain: what physics predicts of a floating hull.
 
-The law is the reference's object, evaluated at every physics step on slices sampled from the
-chain (``softsnake_mj.water.volume``). Tolerances (issue 13: 1 % of the draft, 0.1 % of the
-weight, 10 % on frequencies, 5 % on terminal speeds) are justified at each test; the measured
-errors are in docs/volume.md ("MuJoCo").
+The law is the reference's compiled formula, evaluated inside every physics step on slices
+sampled from the chain (the passive callback, ``softsnake_mj.law.kernel``). Tolerances (1 % of
+the draft, 0.1 % of the weight, 10 % on frequencies, 5 % on terminal speeds) are justified at
+each test; the measured errors are in docs/volume.md ("MuJoCo").
 """
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import mujoco
@@ -20,11 +19,12 @@ from custom_model.hull import HullSlices
 from custom_model.kinematics import SnakeKinematics
 from custom_model.water import make_water_law
 from custom_model.water.volume import hull_section, volume_forces
+from softsnake_mj.law import kernel, tables
 from softsnake_mj.model import qpos_from_reference, qvel_from_reference
+from softsnake_mj.model.controls import pressure_count
 from softsnake_mj.options import MjcfOptions
 from softsnake_mj.simulate import SnakeModel, simulate
 from softsnake_mj.water import SUPPORTED_LAWS, acting_water
-from softsnake_mj.water.volume import HullKernel
 from tests.volume_cases import (
     BODY_LENGTH,
     MU,
@@ -50,14 +50,52 @@ def history(snake: SnakeModel, duration: float, read) -> tuple[np.ndarray, np.nd
     return np.arange(n + 1) * dt, np.array(values)
 
 
+def table(snake: SnakeModel, slot: int, less: int = 0) -> np.ndarray:
+    """One per-link array of the readout's tables (nb - ``less`` entries), as ints."""
+    tab = snake.readout.tables
+    return tab[int(tab[slot]) :][: int(tab[tables.S_NB]) - less].astype(int)
+
+
+def link_ids(snake: SnakeModel) -> np.ndarray:
+    """MuJoCo body ids of the links link0 .. link{nb-1} (root "middle" renumbers them)."""
+    return table(snake, tables.O_BODY)
+
+
+def hull(snake: SnakeModel) -> np.ndarray:
+    """The kernel's slices at the state (after mj_forward): (N_SLICE_ROWS, S, 3), the samples
+    (C, V, T, OMEGA, SCAL[:, 0] = ds), the law's FORCE, MOMENT and area (SCAL[:, 2]) and the
+    sampling map's terms (``softsnake_mj.law.kernel.hull_sample``)."""
+    d, r = snake.data, snake.readout
+    sl = np.empty((kernel.N_SLICE_ROWS, r.n_slices, 3))
+    info = np.zeros(2)
+    status = kernel.hull_slices(
+        r.tables, d.qpos, d.qvel, d.xpos, d.xmat, d.xanchor, d.cvel, d.subtree_com[r.root], sl,
+        info,
+    )  # fmt: skip
+    assert status == kernel.OK
+    return sl
+
+
+def wrenches(snake: SnakeModel, sl: np.ndarray) -> tuple[np.ndarray, float]:
+    """The links' wrenches (nb, 6: force, moment about the world origin) of the slices through
+    the transpose of the sampling map, and the damping-rate bound the kernel reports."""
+    body = np.empty((int(snake.readout.tables[tables.S_NB]), 6))
+    rate = kernel.hull_wrenches(snake.readout.tables, sl, body)
+    return body, rate
+
+
 # -- the law path is the reference's law -----------------------------------------------------
 def test_mujoco_runs_the_volume_law_at_every_step():
+    """The "law" water carries the volume law's tables; its step is split where the damping
+    needs it (Euler, the default); the readout reads the same tables."""
     assert "volume" in SUPPORTED_LAWS
-    assert acting_water(WATER, MjcfOptions()) == "points"  # "points": the law at every step
+    assert acting_water(WATER, MjcfOptions()) == "law"
     snake = SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)))
-    assert isinstance(snake.kernel, HullKernel)
-    with pytest.raises(ValueError, match="integrator"):
-        SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)), MjcfOptions(integrator="RK4"))
+    found = tables.find(snake.model)
+    assert found[tables.S_LAW] == kernel.VOLUME and snake.readout.law == kernel.VOLUME
+    assert snake.stepper.law and snake.stepper.split
+    np.testing.assert_array_equal(snake.readout.tables, found)
+    assert snake.data.userdata[tables.U_STATUS] == kernel.OK and snake.data.userdata[0] > 0
 
 
 def moving_bent_state(snake: SnakeModel, seed: int = 3) -> None:
@@ -74,30 +112,38 @@ def moving_bent_state(snake: SnakeModel, seed: int = 3) -> None:
 
 
 def test_slice_forces_are_the_reference_law_at_the_chain_samples():
-    """What acts is F's law (custom_model.water.volume) at the kernel's samples, to round-off;
-    the bodies' wrenches carry the slices' total force and moment, and do their work: with
-    the blend weights, sum_b (f_b . v_b + tau_b . w_b) = sum_s (F_s . v_s + M_s . omega_s)."""
+    """What acts is F's law (custom_model.water.volume) at the kernel's samples, to round-off
+    (the same formulas, 1e-12); the readout reports it; the links' wrenches carry the slices'
+    total force and moment, and do their work: with the sampling map's transpose,
+    sum_b (f_b . v_b(origin) + tau_b . w_b) = sum_s (F_s . v_s + M_s . omega_s) (1e-10: sums
+    of ~100 products of a few 1e-2 in another order)."""
     snake = SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)))
     moving_bent_state(snake)
-    d, kernel = snake.data, snake.kernel
-    s, _ = kernel.samples(d)
-    out = volume_forces(s.x, s.v, s.tangent, s.omega, s.length, WATER, PARAMS.gravity)
+    d = snake.data
+    sl = hull(snake)
+    x, v, t, omega, ds = (
+        sl[kernel.C],
+        sl[kernel.V],
+        sl[kernel.T],
+        sl[kernel.OMEGA],
+        sl[kernel.SCAL, :, 0],
+    )
+    out = volume_forces(x, v, t, omega, ds, WATER, PARAMS.gravity)
     assert out.submerged.any() and not out.submerged.all()
-    kernel.step_forces(d)
-    slices = kernel.slice_outputs(d)
-    np.testing.assert_allclose(slices["slice_force"], out.force, rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose(slices["slice_moment"], out.moment, rtol=1e-12, atol=1e-18)
-    wrench = d.xfrc_applied[1 : kernel.nb + 1]
+    np.testing.assert_allclose(sl[kernel.FORCE], out.force, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(sl[kernel.MOMENT], out.moment, rtol=1e-12, atol=1e-18)
+    slices = snake.readout.slices(d)
+    np.testing.assert_array_equal(slices["slice_force"], sl[kernel.FORCE])
+    np.testing.assert_array_equal(slices["slice_moment"], sl[kernel.MOMENT])
+    wrench, _ = wrenches(snake, sl)
     np.testing.assert_allclose(wrench[:, :3].sum(axis=0), out.force.sum(axis=0), atol=1e-12)
-    xipos = d.xipos[1 : kernel.nb + 1]
-    moment = (np.cross(xipos, wrench[:, :3]) + wrench[:, 3:]).sum(axis=0)
-    expected = (np.cross(s.x, out.force) + out.moment).sum(axis=0)
-    np.testing.assert_allclose(moment, expected, atol=1e-12)
-    # Body velocities at their CoMs from cvel (at subtree_com of the root).
-    cvel = d.cvel[1 : kernel.nb + 1]
-    v_body = cvel[:, 3:] + np.cross(cvel[:, :3], xipos - d.subtree_com[1])
-    power_bodies = np.sum(wrench[:, :3] * v_body) + np.sum(wrench[:, 3:] * cvel[:, :3])
-    power_slices = np.sum(out.force * s.v) + np.sum(out.moment * s.omega)
+    expected = (np.cross(x, out.force) + out.moment).sum(axis=0)
+    np.testing.assert_allclose(wrench[:, 3:].sum(axis=0), expected, atol=1e-12)
+    # The links' velocities at the world origin from cvel (at subtree_com of the root).
+    cvel = d.cvel[link_ids(snake)]
+    v_origin = cvel[:, 3:] + np.cross(cvel[:, :3], -d.subtree_com[snake.readout.root])
+    power_bodies = np.sum(wrench[:, :3] * v_origin) + np.sum(wrench[:, 3:] * cvel[:, :3])
+    power_slices = np.sum(out.force * v) + np.sum(out.moment * omega)
     assert power_bodies == pytest.approx(power_slices, rel=1e-10, abs=1e-14)
 
 
@@ -109,11 +155,13 @@ def test_slice_samples_match_the_reference_kinematics():
     theta / 40 and the velocities within 1 % (blended rigid motions of the two links) of the
     chain's own node velocity error."""
     law = make_water_law(WATER, gravity=PARAMS.gravity, samples=("hull",))
-    hull = HullSlices(PARAMS, law)
-    kin = SnakeKinematics(PARAMS, hull.xi)
-    nodes = SnakeKinematics(PARAMS, np.arange(16) / 5)
+    slices = HullSlices(PARAMS, law)
+    kin = SnakeKinematics(PARAMS, slices.xi)
     snake = SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)))
     d, m = snake.data, snake.model
+    links = snake.options.links_per_module
+    ids = link_ids(snake)
+    nodes = SnakeKinematics(PARAMS, np.arange(ids.size) / links)
     rng = np.random.default_rng(1)
     for bend in (0.0, 0.5):
         q = np.array(floating_q0(WATER))
@@ -126,30 +174,26 @@ def test_slice_samples_match_the_reference_kinematics():
         d.qpos[:] = qpos_from_reference(q, PARAMS)
         d.qvel[:] = qvel_from_reference(q, qd, PARAMS)
         mujoco.mj_forward(m, d)
-        s, _ = snake.kernel.samples(d)
-        ref = hull.state(kin.evaluate(q, qd), q).samples
-        np.testing.assert_allclose(s.length, ref.length, rtol=1e-9)
+        sl = hull(snake)
+        x, v, t, omega = sl[kernel.C], sl[kernel.V], sl[kernel.T], sl[kernel.OMEGA]
+        ref = slices.state(kin.evaluate(q, qd), q).samples
+        np.testing.assert_allclose(sl[kernel.SCAL, :, 0], ref.length, rtol=1e-9)
         scale = np.abs(ref.v).max()
         if bend == 0.0:
-            for a, b in (
-                (s.x, ref.x),
-                (s.tangent, ref.tangent),
-                (s.v, ref.v),
-                (s.omega, ref.omega),
-            ):
+            for a, b in ((x, ref.x), (t, ref.tangent), (v, ref.v), (omega, ref.omega)):
                 np.testing.assert_allclose(a, b, atol=1e-12)
             continue
         at_nodes = nodes.evaluate(q, qd)
-        node_error = np.abs(at_nodes.x - d.xpos[1:17]).max()
-        axes = d.xmat[1:17].reshape(-1, 3, 3)[:, :, 2]
+        node_error = np.abs(at_nodes.x - d.xpos[ids]).max()
+        axes = d.xmat[ids].reshape(-1, 3, 3)[:, :, 2]
         node_turn = np.abs(at_nodes.R[:, :, 2] - axes).max()
-        assert np.abs(s.x - ref.x).max() < node_error + 1e-4
-        assert np.abs(s.tangent - ref.tangent).max() < node_turn + 0.1 / 40
-        cvel = d.cvel[1:17]
-        v_nodes = cvel[:, 3:] + np.cross(cvel[:, :3], d.xpos[1:17] - d.subtree_com[1])
+        assert np.abs(x - ref.x).max() < node_error + 1e-4
+        assert np.abs(t - ref.tangent).max() < node_turn + 0.1 / 40
+        cvel = d.cvel[ids]
+        v_nodes = cvel[:, 3:] + np.cross(cvel[:, :3], d.xpos[ids] - d.subtree_com[1])
         node_v_error = np.abs(at_nodes.v - v_nodes).max()
-        assert np.abs(s.v - ref.v).max() < node_v_error + 1e-2 * scale
-        assert np.abs(s.omega - ref.omega).max() < 1e-2 * np.abs(ref.omega).max()
+        assert np.abs(v - ref.v).max() < node_v_error + 1e-2 * scale
+        assert np.abs(omega - ref.omega).max() < 1e-2 * np.abs(ref.omega).max()
 
 
 # -- hydrostatics -----------------------------------------------------------------------------
@@ -170,7 +214,7 @@ def test_drop_settles_at_the_floating_depth_with_water_force_equal_to_weight():
 
 # -- small-motion frequencies (drag and damping off) ------------------------------------------
 def free_oscillation(dz: float = 0.0, roll: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Heave (hull-centre mean height) and roll (the tail link's roll) of the undamped float
+    """Heave (hull-centre mean height) and roll (the root link's roll) of the undamped float
     released from the level equilibrium raised by dz or rolled by roll, over 1.6 s."""
     snake = SnakeModel.build(unactuated(UNDAMPED, 1.6, floating_q0(UNDAMPED, dz, roll)))
 
@@ -213,8 +257,8 @@ def pulled_com_velocity(pull: np.ndarray, duration: float) -> np.ndarray:
 
     The pull is a horizontal component of MuJoCo's gravity, g_h = pull / (n m): it acts on
     the mass only (the law's buoyancy has its own vertical g), so it is a force through the
-    centre of mass, as the reference's test applies it (docs/volume.md); the water's
-    xfrc_applied, rewritten at every step, is left to the law.
+    centre of mass, as the reference's test applies it (docs/volume.md); the law acts through
+    its callback's passive forces.
     """
     snake = SnakeModel.build(unactuated(WATER, duration, floating_q0(WATER)))
     snake.model.opt.gravity[:2] = np.asarray(pull, float)[:2] / PARAMS.total_mass
@@ -225,7 +269,7 @@ def pulled_com_velocity(pull: np.ndarray, duration: float) -> np.ndarray:
 
 @pytest.mark.parametrize("axis", ["along", "across"])
 def test_terminal_speed_of_a_pulled_floating_body(axis: str):
-    """SPEC 4b's closed forms within 5 % (issue 13): along F = 1/2 rho C_t P L v^2, across
+    """SPEC 4b's closed forms within 5 %: along F = 1/2 rho C_t P L v^2, across
     F = 1/2 rho C_n h L v^2 (P, h at the floating depth). From rest v = v_T tanh(t / tau),
     tau = n m v_T / F (1.8 s along, 0.43 s across): 8 s and 3 s leave < 3e-4 of v_T."""
     pull = 0.1
@@ -245,19 +289,21 @@ def test_terminal_speed_of_a_pulled_floating_body(axis: str):
 
 
 def test_dm_control_physics_steps_the_same_law():
-    """The suite's physics (water before each mj_step2, shifted by half a step) reproduces
-    SnakeModel.advance from the same state after mj_forward, as for the points law."""
+    """The suite's physics (its steps shifted by half a step: mj_step2, or the split, then
+    mj_step1; the refined start's substeps first) reproduces the stepper's run
+    (``Stepper.run``) from the same state after mj_forward, as for the points law, into the
+    splash, where steps are split: the same operations, 1e-12."""
     from softsnake_mj.physics import SnakePhysics
 
     scenario = scenarios.drop(water=WATER, duration=0.5)
     snake = SnakeModel.build(scenario)
     physics = SnakePhysics.build(PARAMS, WATER, MjcfOptions())
-    assert isinstance(physics.kernel, HullKernel)
+    assert physics.readout.law == kernel.VOLUME
     physics.data.qpos[:] = snake.data.qpos
     physics.forward()
-    n = 120  # 0.4 s: into the splash
+    n = int(round(0.4 / snake.model.opt.timestep))  # 0.4 s: into the splash
     physics.step(n)
-    snake.advance(np.zeros((n, snake.model.nu)), 0.0)
+    snake.stepper.run(snake.data, np.zeros((n, pressure_count(snake.model))), 0)
     np.testing.assert_allclose(physics.data.qpos, snake.data.qpos, atol=1e-12)
     assert physics.skin()[0].shape == (WATER.n_points(PARAMS.n_modules), 3)
 
@@ -293,13 +339,13 @@ def copy_motion(src: SnakeModel, dst: SnakeModel, q: np.ndarray) -> None:
     numerically to ~1e-9)."""
     d, m = dst.data, dst.model
     d.qpos[:] = qpos_from_reference(q, PARAMS, *layout_of(dst.options))
-    root = m.body_rootid[dst.kernel.body_ids[0]]
+    root = m.body_rootid[m.body("link0").id]
     at_src = src.model.body(m.body(root).name).id
     vel = np.empty(6)  # [angular, linear] at the body's origin, world axes
     mujoco.mj_objectVelocity(src.model, src.data, mujoco.mjtObj.mjOBJ_BODY, at_src, vel, 0)
     d.qvel[0:3] = vel[3:]
     d.qvel[3:6] = src.data.xmat[at_src].reshape(3, 3).T @ vel[:3]  # the free joint's body axes
-    for k in range(1, src.kernel.nb):  # dof address = qpos address - 1 after the free joint
+    for k in range(1, link_ids(src).size):  # dof address = qpos address - 1 after the free joint
         for kind in ("slide", "hinge"):
             a, b = src.model.joint(f"{kind}{k}"), m.joint(f"{kind}{k}")
             d.qvel[b.dofadr[0]] = src.data.qvel[a.dofadr[0]]
@@ -316,32 +362,33 @@ def bent_moving_pose(bend: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
     return q, rng.normal(0.0, 0.1, PARAMS.n_dof)
 
 
+def layout(actuation: str, root: str = "middle") -> MjcfOptions:
+    """Options of one actuation and root (spatial tendons need an implicit integrator)."""
+    integrator = "implicitfast" if actuation == "spatial" else "Euler"
+    return MjcfOptions(actuation=actuation, root=root, integrator=integrator)
+
+
 @pytest.mark.parametrize("actuation", ["spatial", "fixed"])
 def test_the_hull_kernel_follows_the_root(actuation):
-    """Root "middle" renumbers bodies and joints; at the same state the slices, their forces
-    and every link's wrench are the tail root's to round-off (1e-12 of the largest entry:
-    the same chain, its frames reached through other products)."""
+    """Root "middle" renumbers bodies and joints; at the same state the slices, their forces,
+    the sampling map's terms and every link's wrench are the tail root's to round-off (1e-12
+    of the largest entry: the same chain, its frames reached through other products)."""
     q, qd = bent_moving_pose()
-    tail = SnakeModel.build(
-        unactuated(WATER, 0.1, floating_q0(WATER)), MjcfOptions(actuation=actuation)
-    )
-    middle = SnakeModel.build(
-        unactuated(WATER, 0.1, floating_q0(WATER)), MjcfOptions(actuation=actuation, root="middle")
-    )
-    assert not np.array_equal(middle.kernel.body_ids, np.arange(1, tail.kernel.nb + 1))
+    start = unactuated(WATER, 0.1, floating_q0(WATER))
+    tail = SnakeModel.build(start, layout(actuation, "tail"))
+    middle = SnakeModel.build(start, layout(actuation, "middle"))
+    assert np.array_equal(link_ids(tail), np.arange(1, link_ids(tail).size + 1))
+    assert not np.array_equal(link_ids(middle), link_ids(tail))  # renumbered: the test can fail
     at_reference_pose(tail, q, qd)
     copy_motion(tail, middle, q)
-    (sa, fa, ba), (sb, fb, bb) = tail.kernel.forces(tail.data), middle.kernel.forces(middle.data)
-    assert fa.submerged.any() and not fa.submerged.all()
-    pairs = [(getattr(sa, f), getattr(sb, f)) for f in ("x", "v", "tangent", "omega", "length")]
-    pairs += [(fa.force, fb.force), (fa.moment, fb.moment)]
-    pairs += [(getattr(ba, f.name), getattr(bb, f.name)) for f in dataclasses.fields(bb)]
-    for a, b in pairs:
-        np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * np.abs(a).max())
-    rates = [k.kernel.step_forces(k.data) for k in (tail, middle)]
-    assert rates[1] == pytest.approx(rates[0], rel=1e-12) and rates[0] > 0
-    wa = tail.data.xfrc_applied[tail.kernel.body_ids]
-    wb = middle.data.xfrc_applied[middle.kernel.body_ids]
+    sa, sb = hull(tail), hull(middle)
+    area = sa[kernel.SCAL, :, 2]
+    assert area.any() and not area.all()
+    for row in range(kernel.N_SLICE_ROWS):
+        a, b = sa[row], sb[row]
+        np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * np.abs(a).max(), err_msg=row)
+    (wa, ra), (wb, rb) = wrenches(tail, sa), wrenches(middle, sb)
+    assert rb == pytest.approx(ra, rel=1e-12) and ra > 0
     np.testing.assert_allclose(wb, wa, rtol=0, atol=1e-12 * np.abs(wa).max())
 
 
@@ -354,7 +401,7 @@ def test_fixed_actuation_samples_the_same_hull():
     L / 24 N): each step's node by at most the sum of |ds| before it, its slices by one more
     |ds| (the Bezier parameter), so at most 2 sum |ds| (docs/mujoco.md, "Fixed actuators")."""
     snakes = [
-        SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)), MjcfOptions(actuation=a))
+        SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)), layout(a))
         for a in ("spatial", "fixed")
     ]
     for bend in (0.0, 0.5):
@@ -366,16 +413,18 @@ def test_fixed_actuation_samples_the_same_hull():
         if bend == 0.0:  # exact rates: fixed's map is linear, spatial's a difference quotient
             snakes[0].data.qvel[:] = snakes[1].data.qvel
             mujoco.mj_forward(snakes[0].model, snakes[0].data)
-        (sa, _), (sb, _) = (sn.kernel.samples(sn.data) for sn in snakes)
-        np.testing.assert_allclose(sb.length, sa.length, rtol=1e-12)
-        np.testing.assert_allclose(sb.tangent, sa.tangent, rtol=0, atol=1e-12)
+        sa, sb = (hull(sn) for sn in snakes)
+        length = kernel.SCAL
+        np.testing.assert_allclose(sb[length, :, 0], sa[length, :, 0], rtol=1e-12)
+        np.testing.assert_allclose(sb[kernel.T], sa[kernel.T], rtol=0, atol=1e-12)
         if bend == 0.0:
-            for a, b in ((sa.x, sb.x), (sa.v, sb.v), (sa.omega, sb.omega)):
+            for row in (kernel.C, kernel.V, kernel.OMEGA):
+                a, b = sa[row], sb[row]
                 np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * max(np.abs(a).max(), 1))
             continue
-        slides = [sn.data.qpos[sn.kernel.slide_all] for sn in snakes]
+        slides = [sn.data.qpos[table(sn, tables.O_SLIDE_QPOS, less=1)] for sn in snakes]
         bound = 2 * np.abs(slides[1] - slides[0]).sum()
-        error = np.abs(sb.x - sa.x).max()
+        error = np.abs(sb[kernel.C] - sa[kernel.C]).max()
         assert 0 < error <= bound, (error, bound)
 
 

@@ -162,10 +162,10 @@ def test_controls_are_the_gait_pressures():
     np.testing.assert_allclose(gait_controls(sc, t), expected, rtol=0, atol=1e-12)
 
 
-def test_rejects_points_water():
+def test_rejects_the_law_water():
     sc = scenarios.gait_scenario("p", GAITS[0], duration=0.1)
     with pytest.raises(ValueError, match="water='native'"):
-        evaluate_batch([sc], softsnake_mj.MjcfOptions(water="points"), device="cpu")
+        evaluate_batch([sc], softsnake_mj.MjcfOptions(water="law"), device="cpu")
 
 
 def test_batch_starts_in_the_layout_of_its_options():

@@ -21,8 +21,10 @@ pytestmark = pytest.mark.skipif(
     not mjwarp.available(), reason="the optional 'warp' extra (mujoco-warp, warp-lang) is missing"
 )
 gymnasium = pytest.importorskip("gymnasium", reason="the optional 'gym' extra is missing")
+pytest.importorskip("softsnake_mj.gym")  # registers the SoftSnake ids every test makes
 
 N_ENVS = 3
+TARGET = TARGET_SPEEDS[("points", "native")]  # the vector env's task: the points law, native
 T = 0.5  # s: 15 control steps of 8 physics steps
 
 
@@ -53,8 +55,6 @@ def _rollout(e, seed, steps, action_seed=0):
 
 
 def test_spaces_shapes_and_registration(env):
-    import softsnake_mj.gym  # noqa: F401  (registers the ids)
-
     assert env.metadata["autoreset_mode"] == gymnasium.vector.AutoresetMode.NEXT_STEP
     assert env.single_action_space.shape == (6,)
     assert env.action_space.shape == (N_ENVS, 6)
@@ -85,7 +85,7 @@ def test_spaces_shapes_and_registration(env):
     assert flat.shape == (2, size)
     vec.close()
     with pytest.raises(ValueError, match="native"):
-        mjwarp.make_swim_vector_env(2, task_kwargs={"water": "points"})
+        mjwarp.make_swim_vector_env(2, task_kwargs={"water": "law"})
 
 
 def test_same_seed_same_rollout(env):
@@ -111,7 +111,8 @@ def test_world_equals_the_single_gymnasium_env():
     world 0 faces away) and the rewards are not all zero. Bounds: float32 states against
     float64 (docs/warp.md: CoM within ~1e-6 m per second of a smooth gait); the reward is
     tolerance(v, target) x the rate factor of the same commands on both sides, so its error
-    is |dv| / target at most (the native target, ``TARGET_SPEEDS``). (Random 30 Hz bang-bang
+    is |dv| / target at most (the points law's native target, ``TARGET_SPEEDS``). Both sides
+    refine the episode's start (its first 0.25 s at dt / 16). (Random 30 Hz bang-bang
     actions drift more: docs/warp.md.)"""
     e = _env(heading_range=math.pi)
     seed = next(s for s in range(100) if e.reset(seed=s)[0]["direction"][0, 0] < -0.7)
@@ -135,7 +136,7 @@ def test_world_equals_the_single_gymnasium_env():
         np.testing.assert_allclose(e.com[0], com, rtol=0, atol=1e-5)
         dv = abs(obs["mean_velocity"][0, 0] - so["mean_velocity"][0])
         assert dv <= 2e-5  # body lengths/s: 9 um/s
-        assert abs(r[0] - sr) <= dv / TARGET_SPEEDS["native"] + 1e-12
+        assert abs(r[0] - sr) <= dv / TARGET + 1e-12
         np.testing.assert_allclose(obs["pressures"][0], so["pressures"], atol=1e-5)
         np.testing.assert_allclose(obs["joint_positions"][0], so["joint_positions"], atol=1e-5)
         np.testing.assert_allclose(obs["direction"][0], so["direction"], atol=1e-4)
@@ -146,7 +147,7 @@ def test_world_equals_the_single_gymnasium_env():
     r_vec, r_single, dvs = np.array(rewards).T
     assert r_single.max() > 0.05  # the comparison saw non-zero rewards
     # the return: measured 0.2 % apart (1.8169 vs 1.8205), within the bound of the steps'
-    assert abs(r_vec.sum() - r_single.sum()) <= dvs.sum() / TARGET_SPEEDS["native"] + 1e-12
+    assert abs(r_vec.sum() - r_single.sum()) <= dvs.sum() / TARGET + 1e-12
     e.close()
     single.close()
 
