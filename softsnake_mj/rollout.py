@@ -118,9 +118,10 @@ def _build(scenarios: Sequence[Scenario], options: MjcfOptions) -> list[SnakeMod
     return out
 
 
-def _divergence(states: np.ndarray, snake: SnakeModel) -> SimulationError | None:
+def _divergence(states: np.ndarray, snake: SnakeModel, init: np.ndarray) -> SimulationError | None:
     """The first step whose state is non-finite or moves faster than MAX_SPEED, as an error
-    (the law's own message where it stopped the step: its status at that step's start)."""
+    (the law's own message where it stopped the step: its status at that step's start, the
+    initial state ``init`` for the first step)."""
     model = snake.model
     qvel0 = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_TIME) + mujoco.mj_stateSize(
         model, mujoco.mjtState.mjSTATE_QPOS
@@ -131,9 +132,9 @@ def _divergence(states: np.ndarray, snake: SnakeModel) -> SimulationError | None
         return None
     first = int(np.argmax(bad))
     t_bad = (first + 1) * model.opt.timestep
-    if snake.stepper.law and first > 0:  # redo the law at the last good state: why it stopped
+    if snake.stepper.law:  # redo the law at the last good state: why it stopped
         data = mujoco.MjData(model)
-        mujoco.mj_setState(model, data, states[first - 1], _SPEC)
+        mujoco.mj_setState(model, data, states[first - 1] if first else init, _SPEC)
         mujoco.mj_forward(model, data)
         if data.userdata[U_STATUS] != 0:
             return SimulationError(snake.stepper.law_error(data), t_bad)
@@ -212,5 +213,7 @@ def rollout(
         ctrl[b] = snake.controls(np.arange(n_steps + 1) * dt)[:n_steps]
     datas = [mujoco.MjData(m0) for _ in range(max(1, min(threads, len(snakes))))]
     states = _batched(snakes, datas, init, ctrl, n_steps)
-    runs = zip(scenarios, times, snakes, states, ctrl, strict=True)
-    return [RolloutRun(sc, t, _divergence(x, snake), x, u, snake) for sc, t, snake, x, u in runs]
+    runs = zip(scenarios, times, snakes, states, ctrl, init, strict=True)
+    return [
+        RolloutRun(sc, t, _divergence(x, snake, x0), x, u, snake) for sc, t, snake, x, u, x0 in runs
+    ]

@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 
 from custom_model.conventions import actuator_lengths, bend_extension
+from custom_model.errors import KinematicsError, SimulationError
 from custom_model.progress import SimulationProgress
 from custom_model.scenarios import Scenario
 from custom_model.stats import realtime_factor
@@ -223,7 +224,10 @@ def simulate(
                 snake.run_steps(ctrl[done:target], done)
                 bar.update(t_out[i])
                 done = target
-            samples.append(snake.sample())
+            try:
+                samples.append(snake.sample())
+            except KinematicsError as exc:  # the pose left the laws' domain (a vertical slice)
+                raise SimulationError(str(exc), float(t_out[i])) from exc
     finally:
         bar.close()
     wall = time.perf_counter() - start
