@@ -18,6 +18,7 @@ from .water.coefficients import NativeCoefficients
 
 COUPLINGS = ("equality", "free")
 WATERS = ("law", "native")
+GROUNDS = ("law", "native")  # MjcfOptions.ground: the ground law in every step, or MuJoCo's
 WATER_ALIASES = {"points": "law"}  # the name the law water had, still accepted (a warning)
 INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler", "RK4")
 SPLITTABLE_INTEGRATORS = ("implicitfast", "implicit", "discrete", "Euler")  # mj_step1 / mj_step2
@@ -67,6 +68,10 @@ class MjcfOptions:
             treats every damping explicitly (its derived step is small) and takes whole
             steps only: a law step is not split there (the law's kernel scales its
             explicit damping instead, as in a batch; ``softsnake_mj.stepper``).
+        ground: how MuJoCo executes the ground law of a scenario with a ground (SPEC 4d):
+            None or "law" (the law itself inside every physics step, on the modules' arcs, as
+            the water's) or "native" (MuJoCo's own soft contacts of the tubes with a plane;
+            its friction is symmetric, ``docs/ground.md``). Set only with a ground.
         native: the "native" water's MuJoCo coefficients of the points law; None derives
             them from ``WaterParams`` (:func:`softsnake_mj.water.native_coefficients`),
             otherwise these values are used as given (the hook the cross-validation fits
@@ -104,6 +109,7 @@ class MjcfOptions:
     timestep: float | None = None
     integrator: str = "Euler"
     native: NativeCoefficients | None = None
+    ground: str | None = None
     actuation: str = DEFAULT_ACTUATION
     transient_substeps: int = 16
     transient_time: float | None = None
@@ -159,6 +165,10 @@ class MjcfOptions:
             )
         if self.water not in WATERS:
             raise ValueError(f"MjcfOptions.water must be one of {WATERS}, got {self.water!r}")
+        if self.ground is not None and self.ground not in GROUNDS:
+            raise ValueError(
+                f"MjcfOptions.ground must be None or one of {GROUNDS}, got {self.ground!r}"
+            )
         if self.timestep is not None:
             dt = self.timestep
             ok = isinstance(dt, (int, float)) and not isinstance(dt, bool) and math.isfinite(dt)

@@ -94,7 +94,7 @@ class SnakePhysics(dm_mujoco.Physics):
         o = config.options
         geo = chain_geometry(config.params, config.water, o.links_per_module)
         self._nb = geo.nb
-        self._readout = LawReadout(model, config.params, config.water, geo, o.actuation)
+        self._readout = LawReadout(model, config.params, config.water, geo, o.actuation, o.root)
         self._stepper = Stepper(model, o, config.water_mode)
 
     @property

@@ -107,8 +107,11 @@ def _build(scenarios: Sequence[Scenario], options: MjcfOptions) -> list[SnakeMod
     compiled: list[SnakeModel] = []
     out = []
     for sc in scenarios:
-        key = (sc.params, sc.water)
-        like = next((s for s in compiled if (s.scenario.params, s.scenario.water) == key), None)
+        key = (sc.params, sc.water, sc.ground)
+        same = (
+            s for s in compiled if (s.scenario.params, s.scenario.water, s.scenario.ground) == key
+        )
+        like = next(same, None)
         if like is None:
             like = SnakeModel.build(sc, options)
             compiled.append(like)

@@ -14,7 +14,7 @@ from custom_model.errors import KinematicsError, SimulationError
 from custom_model.progress import SimulationProgress
 from custom_model.scenarios import Scenario
 from custom_model.stats import realtime_factor
-from custom_model.trajectory import SLICE_FIELDS, Trajectory, output_times
+from custom_model.trajectory import GROUND_FIELDS, SLICE_FIELDS, Trajectory, output_times
 
 from .law.readout import LawReadout
 from .model import chain_geometry, compile_model, qpos_from_reference, qvel_from_reference
@@ -22,7 +22,8 @@ from .model.coordinates import module_shape
 from .options import MjcfOptions
 from .stats import MujocoStats
 from .stepper import MAX_SPEED, Stepper
-from .water.mode import acting_water
+from .water.ground_readout import NativeGroundReadout
+from .water.mode import acting_ground, acting_water
 from .water.readout import NativeReadout
 from .water.volume_readout import HullNativeReadout
 
@@ -38,9 +39,11 @@ class SnakeModel:
     model: mujoco.MjModel
     data: mujoco.MjData
     stepper: Stepper
-    readout: LawReadout  # the skin points and the law's forces at a sample
+    readout: LawReadout  # the skin points and the laws' forces at a sample
     water: str  # "law", "native" or "none" (what actually acts: acting_water)
     native: NativeReadout | HullNativeReadout | None = None  # what the native water applied
+    ground: str = "none"  # "law", "native" or "none" (acting_ground)
+    native_ground: NativeGroundReadout | None = None  # what MuJoCo's contacts applied
 
     @classmethod
     def build(cls, scenario: Scenario, options: MjcfOptions | None = None) -> SnakeModel:
@@ -52,16 +55,20 @@ class SnakeModel:
         options = options or MjcfOptions()
         s = scenario
         water = acting_water(s.water, options)
-        model = compile_model(s.params, s.water, options)
+        ground = acting_ground(s.ground, options)
+        model = compile_model(s.params, s.water, options, ground=s.ground)
         data = mujoco.MjData(model)
         geo = chain_geometry(s.params, s.water, options.links_per_module)
-        readout = LawReadout(model, s.params, s.water, geo, options.actuation)
+        readout = LawReadout(model, s.params, s.water, geo, options.actuation, options.root)
         native = None
         if water == "native":
             volume = s.water.model == "volume"
             native = HullNativeReadout(model, geo) if volume else NativeReadout(model, geo)
-        stepper = Stepper(model, options, water)
-        self = cls(scenario, options, model, data, stepper, readout, water, native)
+        stepper = Stepper(model, options, water, ground)
+        native_ground = NativeGroundReadout(model, geo) if ground == "native" else None
+        self = cls(
+            scenario, options, model, data, stepper, readout, water, native, ground, native_ground
+        )
         self.reset()
         return self
 
@@ -74,8 +81,10 @@ class SnakeModel:
             ValueError: the scenario's params or water differ (they define the model).
         """
         s = self.scenario
-        if scenario.params != s.params or scenario.water != s.water:
-            raise ValueError("sibling: the scenario's params and water must be this snake's")
+        if (scenario.params, scenario.water, scenario.ground) != (s.params, s.water, s.ground):
+            raise ValueError(
+                "sibling: the scenario's params, water and ground must be this snake's"
+            )
         other = replace(self, scenario=scenario, data=mujoco.MjData(self.model))
         other.reset()
         return other
@@ -111,7 +120,7 @@ class SnakeModel:
         reads the support actuators' forces and needs the whole ``mj_forward``.
         """
         m, d, s = self.model, self.data, self.scenario
-        if self.water == "native":
+        if self.water == "native" or self.ground == "native":
             mujoco.mj_forward(m, d)
         else:
             mujoco.mj_kinematics(m, d)
@@ -133,6 +142,10 @@ class SnakeModel:
         slices = {}
         if s.water.model == "volume" and self.water == "law":
             slices = self.readout.slices(d)  # the law that acted, per slice
+        if self.ground == "law":
+            slices |= self.readout.contacts(d)  # the ground law that acted, per contact
+        elif self.native_ground is not None:
+            slices |= self.native_ground.contacts(m, d)
         return {
             **slices,
             "com": d.subtree_com[1].copy(),
@@ -232,7 +245,7 @@ def simulate(
         bar.close()
     wall = time.perf_counter() - start
     stack = {k: np.array([smp[k] for smp in samples]) for k in samples[0]}
-    slices = {k: stack[k] for k in SLICE_FIELDS if k in stack}
+    slices = {k: stack[k] for k in (*SLICE_FIELDS, *GROUND_FIELDS) if k in stack}
     lag = snake.model.na > 0
     return Trajectory(
         t=t_out,

@@ -54,13 +54,17 @@ class Stepper:
         model: the prepared model (``softsnake_mj.model.compile_model``).
         options: its options (the refinement).
         water: the acting water, "law", "native" or "none" (``softsnake_mj.water.acting_water``).
+        ground: the acting ground, likewise (``softsnake_mj.water.mode.acting_ground``).
     """
 
-    def __init__(self, model: mujoco.MjModel, options: MjcfOptions, water: str) -> None:
+    def __init__(
+        self, model: mujoco.MjModel, options: MjcfOptions, water: str, ground: str = "none"
+    ) -> None:
         self.model = model
         self.options = options
         self.water = water
-        self.law = water == "law"
+        self.ground = ground
+        self.law = water == "law" or ground == "law"  # a law runs in the passive callback
         if self.law:
             from .law import kernel  # numba and the callback, only where a law acts
 
@@ -204,6 +208,12 @@ class Stepper:
                 f"Euler singularity: slice {int(data.userdata[U_INDEX])} of the hull stands "
                 f"vertically (|t x z| = {data.userdata[U_VALUE]:.3g} < {k.VERTICAL_LIMIT:g}), "
                 "outside the swimming envelope of the volume water law"
+            )
+        if status == k.GROUND_VERTICAL:
+            return (
+                f"Euler singularity: ground contact slice {int(data.userdata[U_INDEX])} "
+                f"stands vertically (|t_h| = {data.userdata[U_VALUE]:.3g} < 1e-09), outside "
+                "the crawling envelope of the ground law"
             )
         if status == k.UNRESOLVED:
             return (

@@ -32,7 +32,7 @@ from custom_model.reference import ReferenceModel
 from custom_model.water import PointsLaw
 from custom_model.water.volume import volume_derivatives, volume_forces
 from softsnake_mj import MjcfOptions
-from softsnake_mj.law import kernel, tables
+from softsnake_mj.law import slices, tables
 from softsnake_mj.model.root import joint_addresses
 from softsnake_mj.simulate import SnakeModel
 
@@ -126,7 +126,7 @@ def compiled_volume(rng: np.random.Generator, wetness: str) -> list[Pair]:
     ]
 
 
-# -- the reference's kernels on its modal kinematics ------------------------------------------------
+# -- the reference's kernels on its modal kinematics ---------------------------------------------
 def _reference_state(rng: np.random.Generator, s: Scenario, wetness: str) -> np.ndarray:
     """A moving, bent, tilted state of the base at the wetness' height (the volume law's
     height is the hull centre's)."""
@@ -251,23 +251,15 @@ def mujoco_volume(rng: np.random.Generator, wetness: str) -> list[Pair]:
     pairs = []
     for _ in range(3):
         _mujoco_state(rng, snake, wetness)
-        n_s = snake.readout.n_slices
-        sl = np.empty((kernel.N_SLICE_ROWS, n_s, 3))
-        info = np.zeros(2)
-        root = d.subtree_com[snake.readout.root]
-        st = kernel.hull_slices(
-            snake.readout.tables, d.qpos, d.qvel, d.xpos, d.xmat, d.xanchor, d.cvel, root, sl,
-            info,
-        )  # fmt: skip
-        assert st == kernel.OK
-        ds = sl[kernel.SCAL, :, 0]
+        sl, _ = snake.readout.hull(d)
+        ds = sl[slices.SCAL, :, 0]
         ref = volume_forces(
-            sl[kernel.C], sl[kernel.V], sl[kernel.T], sl[kernel.OMEGA], ds, VOLUME, 9.7
+            sl[slices.C], sl[slices.V], sl[slices.T], sl[slices.OMEGA], ds, VOLUME, 9.7
         )
         pairs += [
-            ("force", sl[kernel.FORCE], ref.force),
-            ("moment", sl[kernel.MOMENT], ref.moment),
-            ("area", sl[kernel.SCAL, :, 2], ref.area),
+            ("force", sl[slices.FORCE], ref.force),
+            ("moment", sl[slices.MOMENT], ref.moment),
+            ("area", sl[slices.SCAL, :, 2], ref.area),
         ]
     return pairs
 

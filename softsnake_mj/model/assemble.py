@@ -6,11 +6,11 @@ import xml.etree.ElementTree as ET
 
 import mujoco
 
-from custom_model.params import SnakeParams, WaterParams
+from custom_model.params import GroundParams, SnakeParams, WaterParams
 
 from ..options import MjcfOptions
 from ..water.coefficients import NativeCoefficients, water_coefficients
-from ..water.mode import acting_water
+from ..water.mode import acting_ground, acting_water
 from .hull_native import HullNative, hull_native
 from .robot import robot_tree
 from .scene import SceneStyle, scene_tree
@@ -35,18 +35,28 @@ def model_tree(
     options: MjcfOptions,
     timestep: float,
     *,
+    ground: GroundParams | None = None,
     style: SceneStyle | None = None,
     marker_group: int | None = None,
 ) -> ET.Element:
     """Robot and scene as one tree at ``timestep`` [s]."""
     native = native_water(params, water, options)
-    robot = robot_tree(params, water, options, timestep, native, marker_group=marker_group)
-    return scene_tree(robot, water, acting_water(water, options), style)
+    robot = robot_tree(
+        params, water, options, timestep, native, ground=ground, marker_group=marker_group
+    )
+    return scene_tree(
+        robot, water, acting_water(water, options), style, ground, acting_ground(ground, options)
+    )
 
 
 def probe_model(
-    params: SnakeParams, water: WaterParams, options: MjcfOptions, timestep: float
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions,
+    timestep: float,
+    ground: GroundParams | None = None,
 ) -> mujoco.MjModel:
     """The compiled model at ``timestep`` (MuJoCo's own preparation only): what the step is
     derived from (masses, tendons and the support do not depend on the step)."""
-    return mujoco.MjModel.from_xml_string(to_text(model_tree(params, water, options, timestep)))
+    tree = model_tree(params, water, options, timestep, ground=ground)
+    return mujoco.MjModel.from_xml_string(to_text(tree))

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import mujoco
 
-from custom_model.params import SnakeParams, WaterParams
+from custom_model.params import GroundParams, SnakeParams, WaterParams
 
 from ..law import tables
 from ..options import MjcfOptions
@@ -29,23 +29,36 @@ MODELS_DIR = Path(__file__).resolve().parent.parent.parent / "models"
 COMMITTED_WATERS = {"points": "law", "native": "native"}  # file name -> MjcfOptions.water
 
 
-def resolve(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
+def resolve(
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions,
+    ground: GroundParams | None = None,
+) -> float:
     """The step [s]: ``options.timestep`` or :func:`derive_timestep`."""
-    return options.timestep or derive_timestep(params, water, options)
+    return options.timestep or derive_timestep(params, water, options, ground)
 
 
-def build_mjcf(params: SnakeParams, water: WaterParams, options: MjcfOptions | None = None) -> str:
+def build_mjcf(
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions | None = None,
+    *,
+    ground: GroundParams | None = None,
+) -> str:
     """Self-contained MJCF text of the snake in its scene (``docs/mujoco.md``).
 
     Args:
         params, water: the reference's robot and water (SI units, pressure in bar).
         options: discretisation, coupling, water model, timestep, integrator.
+        ground: the ground (SPEC 4d) or None.
 
     Returns:
         The XML, loadable by ``mujoco.MjModel.from_xml_string`` and ``dm_control.mjcf``.
     """
     options = options or MjcfOptions()
-    return to_text(model_tree(params, water, options, resolve(params, water, options)))
+    dt = resolve(params, water, options, ground)
+    return to_text(model_tree(params, water, options, dt, ground=ground))
 
 
 def robot_mjcf(
@@ -101,10 +114,15 @@ def prepare(model: mujoco.MjModel) -> mujoco.MjModel:
 
 
 def compile_model(
-    params: SnakeParams, water: WaterParams, options: MjcfOptions | None = None
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions | None = None,
+    *,
+    ground: GroundParams | None = None,
 ) -> mujoco.MjModel:
     """The stepped ``MjModel`` of :func:`build_mjcf`, prepared by :func:`prepare`."""
-    return prepare(mujoco.MjModel.from_xml_string(build_mjcf(params, water, options)))
+    text = build_mjcf(params, water, options, ground=ground)
+    return prepare(mujoco.MjModel.from_xml_string(text))
 
 
 def model_paths(water_model: str, folder: Path = MODELS_DIR) -> tuple[Path, Path]:

@@ -9,20 +9,22 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 
 import numpy as np
 
 from custom_model.kinematics import R0
-from custom_model.params import SnakeParams, WaterParams
+from custom_model.params import GroundParams, SnakeParams, WaterParams
 
 from ..law import tables
 from ..options import MjcfOptions
 from ..water.coefficients import NativeCoefficients
-from ..water.mode import acting_water
+from ..water.mode import acting_ground, acting_water
 from .defaults import chain_defaults, coupling_defaults, native_defaults
 from .geometry import ChainGeometry, chain_geometry
 from .hull_native import HullNative
 from .native import NativeLayout, native_geoms, support_actuators, supports
+from .native_ground import native_ground_geoms
 from .root import root_node
 from .xmlfmt import num, quat, vec
 
@@ -154,12 +156,13 @@ def chain(
     native: NativeCoefficients | HullNative | None,
     root_k: int = 0,
     layout: NativeLayout | None = None,
+    tubes: Callable[[ET.Element, int], None] | None = None,
 ) -> ET.Element:
     """The nested link bodies from the root link ``root_k``: first the tail-side branch, then
     the head side (the body order :func:`softsnake_mj.model.root.joint_addresses` assumes);
     ``native`` (its coefficients, with ``layout``) adds the native sites and geoms instead of
-    the skin sites (which cost a step ~4 %, and the native water does not read them). Returns
-    the root body."""
+    the skin sites (which cost a step ~4 %, and the native water does not read them);
+    ``tubes(body, k)`` adds link k's native ground spheres. Returns the root body."""
     skin_body, skin_local = geo.skin_layout()
 
     def add(parent: ET.Element, k: int) -> ET.Element:
@@ -170,6 +173,8 @@ def chain(
             native.geoms(body, k)
         else:
             native_geoms(body, k, layout, native)
+        if tubes is not None:
+            tubes(body, k)
         return body
 
     root_body = parent = add(world, root_k)
@@ -246,6 +251,22 @@ def sensors(root: ET.Element, n_modules: int) -> None:
             )
 
 
+def resolve_in_tree(root: ET.Element) -> None:
+    """Resolve the tables of the robot's tree against the robot compiled alone, in place: the
+    ids then hold for the robot's file and for any scene that adds its bodies and joints
+    after it (the project's scenes do); another composition renumbers them, which the kernel
+    detects (``softsnake_mj.law.tables.consistent``) until ``prepare`` resolves them again."""
+    import mujoco
+
+    from .xmlfmt import to_text
+
+    model = mujoco.MjModel.from_xml_string(to_text(root))
+    found = tables.find(model)
+    tables.resolve(model, found)
+    numeric = root.find("custom/numeric")
+    numeric.set("data", " ".join(repr(float(v)) for v in found))
+
+
 def robot_tree(
     params: SnakeParams,
     water: WaterParams,
@@ -253,13 +274,15 @@ def robot_tree(
     timestep: float,
     native: NativeCoefficients | HullNative | None = None,
     *,
+    ground: GroundParams | None = None,
     marker_group: int | None = None,
 ) -> ET.Element:
     """The robot's MJCF tree (no scene) at ``timestep`` [s].
 
     ``native`` (the coefficients, or a ``HullNative`` under the volume law) adds the native
     water (its fluid density in ``option``, its drag geoms or bodies, support sites and
-    actuators);
+    actuators); ``ground`` the ground's law (the tables) or its native contacts, as
+    ``options.ground`` says (:func:`softsnake_mj.water.mode.acting_ground`);
     ``marker_group`` moves sites and tendons to
     that visual group (:func:`softsnake_mj.model.defaults.chain_defaults`).
     """
@@ -267,8 +290,9 @@ def robot_tree(
     name = f"soft_snake_{geo.n}x{geo.N}_{options.water}_{options.coupling}"
     root = ET.Element("mujoco", model=name)
     law = acting_water(water, options) == "law"
+    ground_law = acting_ground(ground, options) == "law"
     density = water.density if native is not None else None
-    header(root, params, options, timestep, density, law)
+    header(root, params, options, timestep, density, law or ground_law)
     top = chain_defaults(root, params, geo.N, marker_group, options.actuation, options.root)
     fixed_act = options.actuation == "fixed"
     if options.coupling == "equality":
@@ -280,9 +304,20 @@ def robot_tree(
     ET.SubElement(asset, "material", name="skin", rgba="0.85 0.45 0.2 1")
     root_k = root_node(geo.nb, options.root)
     layout = NativeLayout.of(geo) if native is not None else None
-    chain(ET.SubElement(root, "worldbody"), geo, native, root_k, layout)
-    if law:  # the law's tables, read by its kernel inside MuJoCo's step (softsnake_mj.law)
-        tables.numeric_element(root, tables.build(params, water, geo, options.actuation))
+    tubes = None
+    if acting_ground(ground, options) == "native":
+
+        def tubes(body: ET.Element, k: int) -> None:
+            native_ground_geoms(body, k, params, ground, geo)
+
+    chain(ET.SubElement(root, "worldbody"), geo, native, root_k, layout, tubes)
+    if law or ground_law:  # the laws' tables, read by the kernel inside MuJoCo's step
+        tab = tables.build(
+            params, water, geo, options.actuation, law=water.model if law else "none",
+            ground=ground if ground_law else None, root_link=root_k,
+        )  # fmt: skip
+        tables.numeric_element(root, tab)
+        resolve_in_tree(root)
     tendons = actuators(root, params, geo.N, options.actuation)
     if options.coupling == "equality":
         coupling_tendons(tendons, params, geo.N, options.actuation)

@@ -13,8 +13,9 @@ import copy
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 
-from custom_model.params import WaterParams
+from custom_model.params import GroundParams, WaterParams
 
+from .native_ground import TUBE_BITS
 from .xmlfmt import vec
 
 LIGHT_NAME = "sun"
@@ -49,8 +50,31 @@ def water_surface(world: ET.Element, water: WaterParams, group: str) -> ET.Eleme
     return surface
 
 
+def ground_floor(world: ET.Element, asset: ET.Element, ground: GroundParams, collide: bool) -> None:
+    """The ground plane at ``ground_z``, drawn as a carpet (a woven texture of random marks):
+    visual only where the ground law acts at every step, a colliding plane for MuJoCo's native
+    contacts (``collide``: its conaffinity the tube spheres' contype,
+    ``softsnake_mj.model.native_ground.TUBE_BITS``)."""
+    ET.SubElement(
+        asset, "texture", name="carpet", type="2d", builtin="flat", width="512", height="512",
+        rgb1="0.55 0.36 0.27", rgb2="0.47 0.3 0.22", mark="random", random="0.35",
+        markrgb="0.36 0.22 0.16",
+    )  # fmt: skip
+    ET.SubElement(asset, "material", name="carpet", texture="carpet", texrepeat="12 12")
+    floor = ET.SubElement(world, "geom", name="ground", type="plane", size="5 5 0.1")
+    floor.set("pos", vec(0, 0, ground.ground_z))
+    floor.set("material", "carpet")
+    floor.set("contype", "0")
+    floor.set("conaffinity", str(TUBE_BITS) if collide else "0")
+
+
 def scene_tree(
-    robot: ET.Element | str, water: WaterParams, mode: str, style: SceneStyle | None = None
+    robot: ET.Element | str,
+    water: WaterParams,
+    mode: str,
+    style: SceneStyle | None = None,
+    ground: GroundParams | None = None,
+    ground_mode: str = "none",
 ) -> ET.Element:
     """The scene around ``robot``: a file name to include, or the robot's tree to wrap.
 
@@ -59,6 +83,8 @@ def scene_tree(
         water: the water (surface height).
         mode: the acting water (:func:`softsnake_mj.water.acting_water`).
         style: the look (default :class:`SceneStyle`).
+        ground: the ground, drawn as a carpet at its height (None: none);
+            ``ground_mode`` its acting mode (``acting_ground``: "native" collides).
     """
     style = style or SceneStyle()
     if isinstance(robot, str):
@@ -74,7 +100,10 @@ def scene_tree(
     ET.SubElement(asset, "material", name="water", **style.water_material)
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "light", name=LIGHT_NAME, pos="0 0 3", dir="0 0 -1", directional="true")
-    water_surface(world, water, style.surface_group)
+    if ground is None or water.model != "none":  # dry land shows the carpet alone
+        water_surface(world, water, style.surface_group)
+    if ground is not None:
+        ground_floor(world, asset, ground, collide=ground_mode == "native")
     prefix = style.camera_prefix
     ET.SubElement(
         world, "camera", name=f"{prefix}side", pos="0.22 -1.2 0.45", xyaxes="1 0 0 0 0.35 1"

@@ -13,13 +13,13 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
-from custom_model.params import SnakeParams, WaterParams
+from custom_model.params import GroundParams, SnakeParams, WaterParams
 from custom_model.water.volume import hull_section
 
 from ..law.tables import MAX_DAMPING_STEP
 from ..options import MjcfOptions
 from ..water.coefficients import water_coefficients
-from ..water.mode import acting_water
+from ..water.mode import acting_ground, acting_water
 from .assemble import probe_model
 from .coordinates import floating_qpos
 from .geometry import chain_geometry
@@ -137,6 +137,50 @@ def _support(
     return k_w * jj, c_w * jj
 
 
+def _ground_support(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    params: SnakeParams,
+    ground: GroundParams | None,
+    options: MjcfOptions,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The ground law's normal stiffness and damping in qvel space (nv, nv): k_g / 2 and
+    c_g / 2 per length on each tube (at +- r along each link's x) over each link's share of
+    the body; zero where no ground law acts (MuJoCo's native contacts are its constraint
+    solver's, implicit)."""
+    nv = model.nv
+    if acting_ground(ground, options) != "law":
+        return np.zeros((nv, nv)), np.zeros((nv, nv))
+    geo = chain_geometry(params, WaterParams(), options.links_per_module)
+    share = np.full(geo.nb, 2 * geo.h)
+    share[[0, -1]] = geo.h
+    jacp = np.zeros((3, nv))
+    rows, weights = [], []
+    for k in range(geo.nb):
+        body = model.body(f"link{k}").id
+        frame = data.xmat[body].reshape(3, 3)
+        for side in (1.0, -1.0):
+            mujoco.mj_jac(
+                model, data, jacp, None, data.xpos[body] + side * geo.radius * frame[:, 0], body
+            )
+            rows.append(jacp[2].copy())
+            weights.append(0.5 * share[k])
+    jz, w = np.array(rows), np.array(weights)
+    return jz.T @ ((ground.stiffness * w)[:, None] * jz), jz.T @ (
+        (ground.damping * w)[:, None] * jz
+    )
+
+
+def ground_rate(params: SnakeParams, ground: GroundParams) -> float:
+    """The ground law's explicit rate [1/s] of a body resting on it: the friction's slip rate
+    mu_max g / v_s while it sticks (the regularised friction is a damper of mu N / v_s on the
+    mass N / g it carries) and the normal damping's c_g / lambda (lambda the mass per length),
+    the larger of the two: they act in other directions."""
+    mu = max(ground.mu_forward, ground.mu_backward, ground.mu_lateral)
+    per_length = params.module_mass / params.rest_length
+    return max(mu * params.gravity / ground.slip_speed, ground.damping / per_length)
+
+
 def _dof_stiffness(model: mujoco.MjModel) -> np.ndarray:
     """The joint springs per dof (nv,) (slides and hinges; the free joint has none)."""
     out = np.zeros(model.nv)
@@ -151,6 +195,7 @@ def _split_terms(
     params: SnakeParams,
     water: WaterParams,
     options: MjcfOptions,
+    ground: GroundParams | None = None,
 ) -> tuple[np.ndarray, ...]:
     """M and the implicit and explicit K and D at the floating pose: (M, K_i, K_e, D_i, D_e)."""
     data = mujoco.MjData(model)
@@ -175,6 +220,8 @@ def _split_terms(
         d_i = d_i + np.diag(model.dof_damping)
     k_i, k_e = (k_t, zero.copy()) if implicit_k else (zero.copy(), k_t.copy())
     k_s, d_s = _support(model, data, params, water, options)
+    k_g, d_g = _ground_support(model, data, params, ground, options)
+    k_e, d_e = k_e + k_g, d_e + d_g  # the ground law: an external force, explicit
     # The points law is an external force: explicit everywhere. The native support's
     # actuators enter the implicit integrators' velocity derivatives (their damping) and,
     # under "discrete", its position derivatives too (measured: the drop floats at 1/30 s).
@@ -215,7 +262,11 @@ def _spectral_radius(terms: tuple[np.ndarray, ...]) -> Callable[[float], float]:
 
 
 def stability_limit(
-    model: mujoco.MjModel, params: SnakeParams, water: WaterParams, options: MjcfOptions
+    model: mujoco.MjModel,
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions,
+    ground: GroundParams | None = None,
 ) -> float:
     """Largest step [s] in STEP_RANGE at which the linearised semi-implicit scheme is stable.
 
@@ -224,7 +275,7 @@ def stability_limit(
     treats implicitly; bisection on the spectral radius of the amplification matrix. With
     everything implicit (discrete, native) every step is stable: the upper end is returned.
     """
-    radius = _spectral_radius(_deflate(_split_terms(model, params, water, options)))
+    radius = _spectral_radius(_deflate(_split_terms(model, params, water, options, ground)))
     lo, hi = STEP_RANGE
     if radius(hi) <= 1.0 + 1e-9:
         return hi
@@ -255,7 +306,12 @@ def support_damping_rate(
 
 
 @functools.lru_cache(maxsize=128)  # a pure function of frozen inputs
-def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOptions) -> float:
+def derive_timestep(
+    params: SnakeParams,
+    water: WaterParams,
+    options: MjcfOptions,
+    ground: GroundParams | None = None,
+) -> float:
     """The default step [s]: a safety fraction of :func:`stability_limit` (SAFETY, or
     SAFETY_NATIVE for the native water), at most (eta / K) / RELAXATION_STEPS (accuracy:
     resolve the actuators' relaxation time even where nothing limits stability) and, where the
@@ -263,18 +319,22 @@ def derive_timestep(params: SnakeParams, water: WaterParams, options: MjcfOption
     (so a floating step never needs the split of ``softsnake_mj.stepper``: the split is for a
     splash or a deep roll, and Python-free runs, which damp instead of splitting, then take
     the same steps as ``simulate``), rounded down to a divisor of 1/30 s so that the paper's
-    30 Hz outputs fall on steps. Only the acting law's fields are read.
+    30 Hz outputs fall on steps; where the ground law acts at every step, at most
+    MAX_DAMPING_STEP over :func:`ground_rate` (its friction sticks a resting body, a damper
+    of rate mu g / v_s). Only the acting laws' fields are read.
 
     Cached per (params, water, options): the linearisation and its bisection cost about as
     much as a short run, and sweeps, envelopes and tests build the same model many times."""
-    model = probe_model(params, water, options, 1e-3)
+    model = probe_model(params, water, options, 1e-3, ground)
     mode = acting_water(water, options)
     step = (SAFETY_NATIVE if mode == "native" else SAFETY) * stability_limit(
-        model, params, water, options
+        model, params, water, options, ground
     )
     if params.damping > 0.0:
         step = min(step, params.damping / params.stiffness / RELAXATION_STEPS)
     if mode == "law" and water.model == "points" and water.support_damping > 0.0:
         rate = support_damping_rate(model, params, water, options.links_per_module)
         step = min(step, MAX_DAMPING_STEP / rate)
+    if acting_ground(ground, options) == "law":
+        step = min(step, MAX_DAMPING_STEP / ground_rate(params, ground))
     return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * step)))

@@ -1,10 +1,11 @@
-"""Which water acts on the MuJoCo chain: the one decision every builder and stepper reads."""
+"""Which water and which ground act on the MuJoCo chain: the one decision every builder and
+stepper reads."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from custom_model.params import WaterParams
+from custom_model.params import GroundParams, WaterParams
 from custom_model.water import check_supported, supported_models
 
 if TYPE_CHECKING:
@@ -44,3 +45,19 @@ def acting_water(water: WaterParams, options: MjcfOptions) -> str:
             )
         return "none"
     return options.water
+
+
+def acting_ground(ground: GroundParams | None, options: MjcfOptions) -> str:
+    """ "law", "native" or "none": how the scenario's ground acts under ``options``.
+
+    Raises:
+        ValueError: ``MjcfOptions.ground`` set without a ground (``Scenario.ground`` None).
+    """
+    if ground is None:
+        if options.ground is not None:
+            raise ValueError(
+                f"MjcfOptions.ground={options.ground!r} has no effect: Scenario.ground is None "
+                "(no ground)"
+            )
+        return "none"
+    return options.ground or "law"

@@ -26,6 +26,7 @@ from softsnake_mj.model import chain_geometry, model_paths, robot_mjcf, scene_mj
 from softsnake_mj.model.assemble import model_tree
 from softsnake_mj.model.compile import resolve
 from softsnake_mj.model.controls import pressure_count
+from softsnake_mj.model.root import root_node
 from softsnake_mj.model.scene import LIGHT_NAME
 from softsnake_mj.simulate import SnakeModel
 from softsnake_mj.water import SUPPORTED_LAWS, acting_water
@@ -81,8 +82,9 @@ def test_compile_model_equals_the_one_file_model(name: str, water: str) -> None:
     scene inside the robot) and today's build of its options compile to the same model, every
     numeric field bit for bit (under "native" all but its support, which is made of actuators
     now; under "law" all but the law's tables, a custom numeric the file did not carry, which
-    are the tables of the chain, resolved by compile_model); compile_model is that model with
-    the added mass stripped, autoreset disabled and, under "native", dense Jacobians."""
+    are the tables of the chain, resolved against the file's own bodies); compile_model is that
+    model with the added mass stripped, autoreset disabled and, under "native", dense
+    Jacobians."""
     old_text = gzip.decompress((DATA / f"soft_snake_{name}_v1.xml.gz").read_bytes()).decode()
     old = mujoco.MjModel.from_xml_string(old_text)
     # at the file's own step (derive_timestep now also bounds the support damping's rate)
@@ -104,10 +106,12 @@ def test_compile_model_equals_the_one_file_model(name: str, water: str) -> None:
     if water == "law":
         assert old.nnumeric == 0 and new.nnumeric == 1 and new.nuserdata == tables.N_USERDATA
         geo = chain_geometry(p, w, o.links_per_module)
-        expected = tables.build(p, w, geo, o.actuation)
+        root_link = root_node(geo.nb, o.root)
+        expected = tables.build(p, w, geo, o.actuation, root_link=root_link)
+        assert expected[tables.S_RESOLVED] == 0.0
+        tables.resolve(new, expected)  # the file carries them resolved against its own bodies
         np.testing.assert_array_equal(tables.find(new), expected)  # 17 digits: exact
-        resolved = tables.find(compile_model(p, w, o))
-        assert resolved[tables.S_RESOLVED] == 1.0 and tables.find(new)[tables.S_RESOLVED] == 0.0
+        np.testing.assert_array_equal(tables.find(compile_model(p, w, o)), expected)
     if water == "native":
         _assert_same_pressures_and_drag(old, new)
     for name in ("timestep", "integrator", "density", "viscosity", "gravity", "disableflags"):

@@ -26,7 +26,7 @@ from custom_model.kinematics import skin_points
 from custom_model.scenarios import drop, gait_scenario
 from custom_model.water import PointsLaw
 from softsnake_mj import MjcfOptions, simulate
-from softsnake_mj.law import kernel, tables
+from softsnake_mj.law import kernel, slices, tables
 from softsnake_mj.model import qpos_from_reference
 from softsnake_mj.model.controls import pressure_count
 from softsnake_mj.rollout import rollout
@@ -60,15 +60,7 @@ def law_qfrc(snake: SnakeModel) -> np.ndarray:
 
 def hull(snake: SnakeModel) -> np.ndarray:
     """The kernel's own slice samples and forces at the state (after mj_forward)."""
-    d, r = snake.data, snake.readout
-    sl = np.empty((kernel.N_SLICE_ROWS, r.n_slices, 3))
-    info = np.zeros(2)
-    status = kernel.hull_slices(
-        r.tables, d.qpos, d.qvel, d.xpos, d.xmat, d.xanchor, d.cvel, d.subtree_com[r.root], sl,
-        info,
-    )  # fmt: skip
-    assert status == kernel.OK
-    return sl
+    return snake.readout.hull(snake.data)[0]
 
 
 def unactuated(water: WaterParams, q0, duration: float = 0.1) -> Scenario:  # noqa: ANN001
@@ -240,16 +232,16 @@ def test_the_hull_sampler_is_power_conjugate(root):
     seen = set()
     for _ in moving_bent_states(snake, rng, VOLUME):
         sl = hull(snake)
-        area = sl[kernel.SCAL, :, 2]
-        under = sl[kernel.C][:, 2] + VOLUME.hull_radius < VOLUME.surface_z  # whole sections
+        area = sl[slices.SCAL, :, 2]
+        under = sl[slices.C][:, 2] + VOLUME.hull_radius < VOLUME.surface_z  # whole sections
         seen.add("dry" if not area.any() else "wet" if under.all() else "crossing")
         if not area.any():
             np.testing.assert_array_equal(law_qfrc(snake), 0.0)
             continue
         terms = np.concatenate(
             [
-                (sl[kernel.FORCE] * sl[kernel.V]).sum(axis=1),
-                (sl[kernel.MOMENT] * sl[kernel.OMEGA]).sum(axis=1),
+                (sl[slices.FORCE] * sl[slices.V]).sum(axis=1),
+                (sl[slices.MOMENT] * sl[slices.OMEGA]).sum(axis=1),
             ]
         )
         assert_power(law_qfrc(snake) @ snake.data.qvel, terms)

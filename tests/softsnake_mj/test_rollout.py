@@ -72,5 +72,5 @@ def test_runs_of_one_robot_share_one_compiled_model():
     assert runs[0].snake.data is not runs[1].snake.data
     assert all(r.ok for r in runs)
     assert not np.array_equal(runs[0].states[-1], runs[1].states[-1])  # their own gaits
-    with pytest.raises(ValueError, match="params and water must be this snake's"):
+    with pytest.raises(ValueError, match="params, water and ground must be this snake's"):
         runs[0].snake.sibling(other)

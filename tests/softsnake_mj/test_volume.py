@@ -19,7 +19,7 @@ from custom_model.hull import HullSlices
 from custom_model.kinematics import SnakeKinematics
 from custom_model.water import make_water_law
 from custom_model.water.volume import hull_section, volume_forces
-from softsnake_mj.law import kernel, tables
+from softsnake_mj.law import kernel, slices, tables
 from softsnake_mj.model import qpos_from_reference, qvel_from_reference
 from softsnake_mj.model.controls import pressure_count
 from softsnake_mj.options import MjcfOptions
@@ -61,27 +61,26 @@ def link_ids(snake: SnakeModel) -> np.ndarray:
     return table(snake, tables.O_BODY)
 
 
+def slide_dofs(snake: SnakeModel) -> np.ndarray:
+    """MuJoCo dof addresses of the slides slide1 .. slide{nb-1}."""
+    return table(snake, tables.O_SLIDE_DOF, less=1)
+
+
 def hull(snake: SnakeModel) -> np.ndarray:
     """The kernel's slices at the state (after mj_forward): (N_SLICE_ROWS, S, 3), the samples
-    (C, V, T, OMEGA, SCAL[:, 0] = ds), the law's FORCE, MOMENT and area (SCAL[:, 2]) and the
-    sampling map's terms (``softsnake_mj.law.kernel.hull_sample``)."""
-    d, r = snake.data, snake.readout
-    sl = np.empty((kernel.N_SLICE_ROWS, r.n_slices, 3))
-    info = np.zeros(2)
-    status = kernel.hull_slices(
-        r.tables, d.qpos, d.qvel, d.xpos, d.xmat, d.xanchor, d.cvel, d.subtree_com[r.root], sl,
-        info,
-    )  # fmt: skip
-    assert status == kernel.OK
-    return sl
+    (C, V, T, OMEGA, SCAL[:, 0] = ds), the law's FORCE, MOMENT and area (SCAL[:, 2])."""
+    return snake.readout.hull(snake.data)[0]
 
 
-def wrenches(snake: SnakeModel, sl: np.ndarray) -> tuple[np.ndarray, float]:
-    """The links' wrenches (nb, 6: force, moment about the world origin) of the slices through
-    the transpose of the sampling map, and the damping-rate bound the kernel reports."""
-    body = np.empty((int(snake.readout.tables[tables.S_NB]), 6))
-    rate = kernel.hull_wrenches(snake.readout.tables, sl, body)
-    return body, rate
+def wrenches(snake: SnakeModel) -> tuple[np.ndarray, np.ndarray, float]:
+    """The links' wrenches (nb, 6: force, moment about the world origin) and the slides'
+    shares (nb - 1,) of the slices through the transpose of the sampling map, and the
+    damping-rate bound the kernel reports."""
+    sl, smp = snake.readout.hull(snake.data)
+    nb = int(snake.readout.tables[tables.S_NB])
+    body, slide = np.zeros((nb, 6)), np.zeros(nb - 1)
+    rate = slices.hull_wrenches(snake.readout.tables, sl, smp, body, slide)
+    return body, slide, rate
 
 
 # -- the law path is the reference's law -----------------------------------------------------
@@ -122,20 +121,20 @@ def test_slice_forces_are_the_reference_law_at_the_chain_samples():
     d = snake.data
     sl = hull(snake)
     x, v, t, omega, ds = (
-        sl[kernel.C],
-        sl[kernel.V],
-        sl[kernel.T],
-        sl[kernel.OMEGA],
-        sl[kernel.SCAL, :, 0],
+        sl[slices.C],
+        sl[slices.V],
+        sl[slices.T],
+        sl[slices.OMEGA],
+        sl[slices.SCAL, :, 0],
     )
     out = volume_forces(x, v, t, omega, ds, WATER, PARAMS.gravity)
     assert out.submerged.any() and not out.submerged.all()
-    np.testing.assert_allclose(sl[kernel.FORCE], out.force, rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose(sl[kernel.MOMENT], out.moment, rtol=1e-12, atol=1e-18)
-    slices = snake.readout.slices(d)
-    np.testing.assert_array_equal(slices["slice_force"], sl[kernel.FORCE])
-    np.testing.assert_array_equal(slices["slice_moment"], sl[kernel.MOMENT])
-    wrench, _ = wrenches(snake, sl)
+    np.testing.assert_allclose(sl[slices.FORCE], out.force, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(sl[slices.MOMENT], out.moment, rtol=1e-12, atol=1e-18)
+    fields = snake.readout.slices(d)
+    np.testing.assert_array_equal(fields["slice_force"], sl[slices.FORCE])
+    np.testing.assert_array_equal(fields["slice_moment"], sl[slices.MOMENT])
+    wrench, slide, _ = wrenches(snake)
     np.testing.assert_allclose(wrench[:, :3].sum(axis=0), out.force.sum(axis=0), atol=1e-12)
     expected = (np.cross(x, out.force) + out.moment).sum(axis=0)
     np.testing.assert_allclose(wrench[:, 3:].sum(axis=0), expected, atol=1e-12)
@@ -143,6 +142,7 @@ def test_slice_forces_are_the_reference_law_at_the_chain_samples():
     cvel = d.cvel[link_ids(snake)]
     v_origin = cvel[:, 3:] + np.cross(cvel[:, :3], -d.subtree_com[snake.readout.root])
     power_bodies = np.sum(wrench[:, :3] * v_origin) + np.sum(wrench[:, 3:] * cvel[:, :3])
+    power_bodies += slide @ d.qvel[slide_dofs(snake)]
     power_slices = np.sum(out.force * v) + np.sum(out.moment * omega)
     assert power_bodies == pytest.approx(power_slices, rel=1e-10, abs=1e-14)
 
@@ -155,8 +155,8 @@ def test_slice_samples_match_the_reference_kinematics():
     theta / 40 and the velocities within 1 % (blended rigid motions of the two links) of the
     chain's own node velocity error."""
     law = make_water_law(WATER, gravity=PARAMS.gravity, samples=("hull",))
-    slices = HullSlices(PARAMS, law)
-    kin = SnakeKinematics(PARAMS, slices.xi)
+    hull_slices = HullSlices(PARAMS, law)
+    kin = SnakeKinematics(PARAMS, hull_slices.xi)
     snake = SnakeModel.build(unactuated(WATER, 0.1, floating_q0(WATER)))
     d, m = snake.data, snake.model
     links = snake.options.links_per_module
@@ -175,9 +175,9 @@ def test_slice_samples_match_the_reference_kinematics():
         d.qvel[:] = qvel_from_reference(q, qd, PARAMS)
         mujoco.mj_forward(m, d)
         sl = hull(snake)
-        x, v, t, omega = sl[kernel.C], sl[kernel.V], sl[kernel.T], sl[kernel.OMEGA]
-        ref = slices.state(kin.evaluate(q, qd), q).samples
-        np.testing.assert_allclose(sl[kernel.SCAL, :, 0], ref.length, rtol=1e-9)
+        x, v, t, omega = sl[slices.C], sl[slices.V], sl[slices.T], sl[slices.OMEGA]
+        ref = hull_slices.state(kin.evaluate(q, qd), q).samples
+        np.testing.assert_allclose(sl[slices.SCAL, :, 0], ref.length, rtol=1e-9)
         scale = np.abs(ref.v).max()
         if bend == 0.0:
             for a, b in ((x, ref.x), (t, ref.tangent), (v, ref.v), (omega, ref.omega)):
@@ -382,14 +382,15 @@ def test_the_hull_kernel_follows_the_root(actuation):
     at_reference_pose(tail, q, qd)
     copy_motion(tail, middle, q)
     sa, sb = hull(tail), hull(middle)
-    area = sa[kernel.SCAL, :, 2]
+    area = sa[slices.SCAL, :, 2]
     assert area.any() and not area.all()
-    for row in range(kernel.N_SLICE_ROWS):
+    for row in range(slices.N_SLICE_ROWS):
         a, b = sa[row], sb[row]
         np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * np.abs(a).max(), err_msg=row)
-    (wa, ra), (wb, rb) = wrenches(tail, sa), wrenches(middle, sb)
+    (wa, ga, ra), (wb, gb, rb) = wrenches(tail), wrenches(middle)
     assert rb == pytest.approx(ra, rel=1e-12) and ra > 0
     np.testing.assert_allclose(wb, wa, rtol=0, atol=1e-12 * np.abs(wa).max())
+    np.testing.assert_allclose(gb, ga, rtol=0, atol=1e-12 * np.abs(ga).max())
 
 
 def test_fixed_actuation_samples_the_same_hull():
@@ -414,17 +415,17 @@ def test_fixed_actuation_samples_the_same_hull():
             snakes[0].data.qvel[:] = snakes[1].data.qvel
             mujoco.mj_forward(snakes[0].model, snakes[0].data)
         sa, sb = (hull(sn) for sn in snakes)
-        length = kernel.SCAL
+        length = slices.SCAL
         np.testing.assert_allclose(sb[length, :, 0], sa[length, :, 0], rtol=1e-12)
-        np.testing.assert_allclose(sb[kernel.T], sa[kernel.T], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(sb[slices.T], sa[slices.T], rtol=0, atol=1e-12)
         if bend == 0.0:
-            for row in (kernel.C, kernel.V, kernel.OMEGA):
+            for row in (slices.C, slices.V, slices.OMEGA):
                 a, b = sa[row], sb[row]
                 np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * max(np.abs(a).max(), 1))
             continue
         slides = [sn.data.qpos[table(sn, tables.O_SLIDE_QPOS, less=1)] for sn in snakes]
         bound = 2 * np.abs(slides[1] - slides[0]).sum()
-        error = np.abs(sb[kernel.C] - sa[kernel.C]).max()
+        error = np.abs(sb[slices.C] - sa[slices.C]).max()
         assert 0 < error <= bound, (error, bound)
 
 
