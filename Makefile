@@ -34,7 +34,7 @@ format: $(STAMP)
 	$(BIN)/ruff check --fix .
 
 bench: $(STAMP)
-	for b in reference mujoco mujoco_tradeoff volume instructions env warp render sweep; do MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/python benchmarks/$$b.py || exit 1; done
+	for b in reference mujoco mujoco_tradeoff volume ground instructions env warp render sweep; do MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/python benchmarks/$$b.py || exit 1; done
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .ruff_cache

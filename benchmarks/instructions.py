@@ -54,7 +54,7 @@ ROWS = {  # name: (water law, MjcfOptions)
     "points law (callback)": ("points", MjcfOptions()),
 }
 BASELINE = "points native"
-TARGET = 100.0  # x real time (issue 13's native rows)
+TARGET = 100.0  # x real time (the native volume rows' target)
 REPEATS = 5  # timed runs of the same steps without valgrind: the best is shown
 
 # What runs under callgrind: the model, its start and controls from files, nothing else but,

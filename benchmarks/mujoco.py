@@ -3,11 +3,11 @@
 On the paper's gait 1 from its floating start, all ratios measured in one run:
 - "default": ``MjcfOptions()`` (10 links, fixed actuators, Euler, the root in the middle, the
   start refined, the "points" law inside MuJoCo's step as its compiled passive callback);
-- "legacy": the mechanism the defaults replaced (:data:`LEGACY_MECHANISM`: 5 links, spatial
-  tendons, implicitfast, tail root, no refined start), the law as the callback;
+- "coarse": the coarse mechanism (:data:`COARSE_MECHANISM`: 5 links, spatial tendons,
+  implicitfast, tail root, no refined start), the law as the callback;
 - "fast": ``MjcfOptions.fast()`` (5 links at 1/240 s); "accurate": ``MjcfOptions.accurate()``;
 - "native": MuJoCo's built-ins at the default options; "native-5" with 5 links,
-  "native-legacy" with the legacy mechanism, "native-discrete" 5 links under "discrete" at
+  "native-coarse" with the coarse mechanism, "native-discrete" 5 links under "discrete" at
   1/60 s;
 for each: single thread ``softsnake_mj.simulate`` end to end on the whole gait 1 (37.7 s, outputs
 at 30 Hz) and the bare step loop over 4 s (steps per second, real-time factor = simulated /
@@ -48,9 +48,9 @@ BATCH = 8
 REPEATS = 3  # single-thread timings: the best of this many runs
 THREADS = 2
 FAST_STEP = 1 / 60  # s: the "fast native" variant's step (integrator "discrete")
-# The mechanism the defaults replaced, as MjcfOptions fields (the rest default): 5 links per
-# module, spatial actuator tendons, implicitfast, the free joint at the tail, no refined start.
-LEGACY_MECHANISM: dict[str, object] = dict(
+# The coarse mechanism, as MjcfOptions fields (the rest default): 5 links per module, spatial
+# actuator tendons, implicitfast, the free joint at the tail, no refined start.
+COARSE_MECHANISM: dict[str, object] = dict(
     links_per_module=5,
     actuation="spatial",
     integrator="implicitfast",
@@ -117,12 +117,12 @@ def batch_native(
 
 VARIANTS = {
     "default": MjcfOptions(),
-    "legacy": MjcfOptions(**LEGACY_MECHANISM),
+    "coarse": MjcfOptions(**COARSE_MECHANISM),
     "fast": MjcfOptions.fast(),
     "accurate": MjcfOptions.accurate(),
     "native": MjcfOptions(water="native"),
     "native-5": MjcfOptions(water="native", links_per_module=5),
-    "native-legacy": MjcfOptions(water="native", **LEGACY_MECHANISM),
+    "native-coarse": MjcfOptions(water="native", **COARSE_MECHANISM),
     "native-discrete": MjcfOptions(
         water="native", links_per_module=5, integrator="discrete", timestep=FAST_STEP
     ),

@@ -35,15 +35,15 @@ from softsnake_mj import MjcfOptions, simulate  # noqa: E402
 # would shadow the mujoco package, which the path edit above prevents).
 mujoco_bench = importlib.import_module("benchmarks.mujoco")  # noqa: E402
 
-# Every row names its whole mechanism: LEGACY is the one the defaults replaced
-# (benchmarks/mujoco.py's LEGACY_MECHANISM: 5 links, spatial, implicitfast, tail root, x1 start).
-LEGACY = mujoco_bench.LEGACY_MECHANISM
-FIXED = dict(LEGACY, actuation="fixed", integrator="Euler")
+# Every row names its whole mechanism: COARSE is the coarse one
+# (benchmarks/mujoco.py's COARSE_MECHANISM: 5 links, spatial, implicitfast, tail root, x1 start).
+COARSE = mujoco_bench.COARSE_MECHANISM
+FIXED = dict(COARSE, actuation="fixed", integrator="Euler")
 MID = dict(FIXED, root="middle")
 CONFIGS: list[tuple[str, dict]] = [
-    ("legacy, law callback", LEGACY),
-    ("legacy, middle +tr", dict(LEGACY, root="middle", transient_substeps=8)),
-    ("fixed implicitfast (derived)", dict(LEGACY, actuation="fixed")),
+    ("coarse, law callback", COARSE),
+    ("coarse, middle +tr", dict(COARSE, root="middle", transient_substeps=8)),
+    ("fixed implicitfast (derived)", dict(COARSE, actuation="fixed")),
     ("fixed Euler 1/240", dict(FIXED, timestep=1 / 240)),
     ("fixed Euler 1/240 +tr", dict(FIXED, timestep=1 / 240, transient_substeps=16)),
     ("fixed Euler 1/240 +tr middle (fast)", dict(MID, timestep=1 / 240, transient_substeps=16)),
@@ -53,7 +53,7 @@ CONFIGS: list[tuple[str, dict]] = [
     ("10 links derived +tr middle (default)", {}),
     ("10 links 1/960 middle", dict(MID, timestep=1 / 960, links_per_module=10)),
     ("accurate()", dataclasses.asdict(MjcfOptions.accurate())),
-    ("native legacy", dict(LEGACY, water="native")),
+    ("native coarse", dict(COARSE, water="native")),
     ("native 5 links", dict(water="native", links_per_module=5)),
     ("native (default)", dict(water="native")),
 ]

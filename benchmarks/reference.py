@@ -6,7 +6,7 @@ scipy's ``solve_ivp``) and on the compiled path (the numba kernels and compiled 
 hits both alike, and prints the best wall time of each, their ratio and the real-time factors
 (simulated seconds per wall second; the wall time includes the 30 Hz Trajectory outputs).
 Scenarios: gait 1 for 3 periods, a fast wave (omega = 2 rad/s, delta = pi/8, 3 periods) and
-gait 1 on a 5-module robot. Issue 11's targets (2-core machine): gait 1 >= 300x real time and
+gait 1 on a 5-module robot. Targets (2-core machine): gait 1 >= 300x real time and
 >= 20x the numpy path, the fast wave >= 60x, 5 modules >= 150x.
 
 It also reports the first-run compile time (a fresh process with an empty numba cache, in a

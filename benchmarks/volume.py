@@ -17,7 +17,7 @@ On the paper's gait 1 from its floating start (the whole 37.7 s by default), rea
   and state readback included: the API a sweep calls).
 Each row gives both laws (the best of REPEATS runs) and the ratio volume / points, measured
 side by side in this run.
-Targets (issue 13): reference >= 100x (compiled), MuJoCo with the law at every step >= 20x,
+Targets: reference >= 100x (compiled), MuJoCo with the law at every step >= 20x,
 the native variant >= 100x (shown on each of its rows: end to end, loop, 1 and 2 threads).
 The machine may be shared: numbers are wall-clock, noisy under
 other load (rerun on an idle machine before quoting them).
@@ -59,7 +59,7 @@ BATCH, THREADS, BATCH_SECONDS = 8, 2, 4.0
 WARM_UP = 0.2  # s simulated once per variant and law before timing it
 REPEATS = 3  # timed runs per variant and law: the best is shown
 NATIVE_ROWS = ("mujoco-native", "native-loop", "native-1-thread", "native-2-threads")
-TARGETS = {"reference": 100.0, "mujoco-law": 20.0} | dict.fromkeys(NATIVE_ROWS, 100.0)  # issue 13
+TARGETS = {"reference": 100.0, "mujoco-law": 20.0} | dict.fromkeys(NATIVE_ROWS, 100.0)
 
 
 def _timed(run) -> float:

@@ -1,13 +1,16 @@
-"""Every implementation of every water law against its numpy oracle: one table, one test.
+"""Every implementation of every water law and of the ground law against its numpy oracle: one
+table, one test.
 
 The numpy laws of ``custom_model.water`` (``PointsLaw``, ``volume_forces`` and
-``volume_derivatives``) are the specification. Each law's formulas are written once, compiled
-(``custom_model.compiled.points_law``, ``.volume_law``), and every path calls that source: the
-reference's kernels on its modal kinematics and MuJoCo's passive callback on the chain. The
-table :data:`IMPLEMENTATIONS` lists each of them with the sampler that feeds it; the test runs
-every row at random states with the body dry, partly wet and fully wet, and compares the forces
-(and, where the implementation has them, their derivatives) with the oracle's at the same
-samples.
+``volume_derivatives``) and of ``custom_model.ground.law`` (``ground_forces``,
+``ground_derivatives``) are the specification. Each law's formulas are written once, compiled
+(``custom_model.compiled.points_law``, ``.volume_law``, ``.ground_law``), and every path calls
+that source: the reference's kernels on its modal kinematics and MuJoCo's passive callback on
+the chain. The table :data:`IMPLEMENTATIONS` lists each of them with the sampler that feeds it;
+the test runs every row at random states with the body dry, partly wet and fully wet (for the
+ground: above it, touching it within the damping depth, pressed into it; each at sliding and
+at sticking velocities, :data:`GROUND_STATES`), and compares the forces (and, where the
+implementation has them, their derivatives) with the oracle's at the same samples.
 
 Tolerance: ``RTOL`` = 1e-10 relative to the largest entry compared. Each row evaluates the same
 formulas as its oracle in double precision, summed in another order (~1e-13 typical); a wrong
@@ -26,13 +29,16 @@ import pytest
 
 from custom_model import Gait, Scenario, SnakeParams, WaterParams
 from custom_model.compiled import CompiledModel
+from custom_model.compiled.ground_law import contact_derivatives, contact_law, ground_coeffs
 from custom_model.compiled.points_law import points_coeffs, points_force, points_gains
 from custom_model.compiled.volume_law import law_coeffs, slice_derivatives, slice_law
+from custom_model.ground.law import ground_derivatives, ground_forces
+from custom_model.params import GroundParams
 from custom_model.reference import ReferenceModel
 from custom_model.water import PointsLaw
 from custom_model.water.volume import volume_derivatives, volume_forces
 from softsnake_mj import MjcfOptions
-from softsnake_mj.law import slices, tables
+from softsnake_mj.law import chain, slices, tables
 from softsnake_mj.model.root import joint_addresses
 from softsnake_mj.simulate import SnakeModel
 
@@ -52,6 +58,19 @@ VOLUME = WaterParams(
     roll_damping=0.02, slices_per_module=7,
 )  # fmt: skip
 WATERS = {"points": POINTS, "volume": VOLUME}
+# The ground (SPEC 4d) with every parameter off its default, on dry land (the water laws' rows
+# cover the water; both add in shallow water). Its states, by the water's names: the body above
+# the ground, touching it (the deepest contact within the damping depth, where the damping
+# fades in, the others lifted off) and pressed into it (every contact deeper than the damping
+# depth); each at sliding (|v_h| >> v_s) and at sticking (|v_h| << v_s) velocities.
+GROUND = GroundParams(
+    ground_z=0.01, stiffness=3e4, damping=130.0, damping_depth=3e-4, mu_forward=0.12,
+    mu_backward=0.17, mu_lateral=0.23, slip_speed=3e-3, contact_radius=0.007,
+    slices_per_module=7,
+)  # fmt: skip
+DRY = WaterParams(model="none")
+GROUND_STATES = {"dry": "above", "partly": "touching", "fully": "pressed"}
+SPEEDS = {"sliding": 0.3, "sticking": 0.01 * GROUND.slip_speed}  # velocity scales [m/s]
 
 
 def _height(rng: np.random.Generator, water: WaterParams, wetness: str, size: float) -> float:
@@ -264,6 +283,156 @@ def mujoco_volume(rng: np.random.Generator, wetness: str) -> list[Pair]:
     return pairs
 
 
+# -- the ground law (SPEC 4d) ----------------------------------------------------------------------
+def _ground_rise(rng: np.random.Generator, depth: np.ndarray, wetness: str) -> float:
+    """How far [m] to raise a body whose contacts are ``depth`` deep so that it is in the
+    state: its deepest contact above the ground, its deepest within the damping depth, or its
+    shallowest deeper than that (a rise r makes every depth d - r)."""
+    ds = GROUND.damping_depth
+    if wetness == "dry":
+        return float(depth.max() + rng.uniform(0.05, 1.0) * ds)
+    if wetness == "partly":
+        return float(depth.max() - rng.uniform(0.3, 0.9) * ds)
+    return float(depth.min() - rng.uniform(1.5, 5.0) * ds)
+
+
+def _speed_seen(velocity: np.ndarray, speed: str) -> None:
+    """The contacts slip as claimed: every one slower than v_s (sticking), most faster than
+    10 v_s (sliding)."""
+    slip = np.hypot(velocity[:, 0], velocity[:, 1])
+    if speed == "sticking":
+        assert slip.max() < GROUND.slip_speed, slip.max()
+    else:
+        assert np.median(slip) > 10.0 * GROUND.slip_speed, np.median(slip)
+
+
+def compiled_ground(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """``contact_law`` and ``contact_derivatives`` at contacts of tilted slices (|t_z| up to
+    0.6) at the state's depths, sliding and sticking (and one at rest: the zero-slip branch),
+    the damping clipping some pressed contacts that lift fast (N = 0)."""
+    c, a, n = ground_coeffs(GROUND), GROUND.contact_radius, 12
+    depths = {"dry": (-3.0, -1e-3), "partly": (-0.9, 0.9), "fully": (1.2, 8.0)}[wetness]
+    pairs = []
+    for speed, scale in SPEEDS.items():
+        t = rng.normal(size=(n, 3))
+        t[:, 2] *= 0.3
+        t /= np.linalg.norm(t, axis=1)[:, None]
+        depth = rng.uniform(*depths, n) * GROUND.damping_depth
+        o = rng.normal(scale=0.1, size=(n, 3))
+        o[:, 2] = GROUND.ground_z - depth + a * np.hypot(t[:, 0], t[:, 1])  # p_z = o_z - a |t_h|
+        v_o = rng.normal(scale=scale, size=(n, 3))
+        omega = rng.normal(scale=0.2 * scale / a, size=(n, 3))
+        v_o[0], omega[0] = 0.0, 0.0
+        ds = rng.uniform(0.005, 0.03, n)
+        normal, friction, e = np.empty(n), np.empty((n, 3)), np.empty((n, 5, 3))
+        dfdpz, dfdv = np.empty((n, 3)), np.empty((n, 3, 3))
+        for i in range(n):
+            normal[i] = contact_law(c, o[i], v_o[i], t[i], omega[i], ds[i], e[i], friction[i])
+            scratch = np.empty((5, 3))
+            assert contact_derivatives(c, o[i], v_o[i], t[i], omega[i], ds[i], scratch,
+                                       dfdpz[i], dfdv[i])  # fmt: skip
+        ref = ground_forces(o, v_o, t, omega, ds, GROUND)
+        der = ground_derivatives(o, v_o, t, omega, ds, GROUND)
+        _speed_seen(ref.velocity, speed)
+        pairs += [
+            (f"normal {speed}", normal, ref.normal),
+            (f"friction {speed}", friction, ref.friction),
+            (f"point {speed}", e[:, 3], ref.point),
+            (f"velocity {speed}", e[:, 4], ref.velocity),
+            (f"depth {speed}", GROUND.ground_z - e[:, 3, 2], ref.depth),
+            (f"dF/dp_z {speed}", dfdpz, der.dF_dpz),
+            (f"dF/dv {speed}", dfdv, der.dF_dv),
+        ]
+    return pairs
+
+
+def _oracle_contacts(ref: ReferenceModel, y: np.ndarray):  # noqa: ANN202 (GroundForces)
+    """The numpy contacts' forces (``GroundContacts``, the oracle's law) at state y."""
+    dyn, n = ref.dyn, ref.n
+    state = dyn.kin.evaluate(y[:n], y[n:])
+    return dyn.ground.state(dyn.ground_part(state), y[:n]).forces
+
+
+def reference_ground(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """The compiled contacts (``custom_model.compiled.contacts``: the right-hand side, the
+    Newton matrix's ground terms, the contact outputs) against the numpy ``ReferenceModel``
+    (its ``GroundContacts`` call the oracle) at bent, slightly pitched and rolled states of 1
+    and 3 modules, so that the contacts' depths spread over the state."""
+    pairs = []
+    for n in (1, 3):
+        params = SnakeParams(n_modules=n, **ODD_PARAMS)
+        gait = Gait(amplitude=1.0, offset=1.25, omega=1.3, delta=0.7)
+        s = Scenario("conformance", params, DRY, gait, 1.0, ground=GROUND)
+        ref, comp = ReferenceModel(s), CompiledModel(s)
+        for speed, scale in SPEEDS.items():
+            q = np.concatenate(
+                [
+                    [*(rng.normal(size=2) * 0.1), GROUND.ground_z + GROUND.contact_radius],
+                    [rng.uniform(-3, 3), rng.uniform(-2e-3, 2e-3), rng.uniform(-0.02, 0.02)],
+                    rng.uniform(-0.6, 0.6, 2 * n) * params.free_extension,
+                ]
+            )
+            y = np.concatenate([q, rng.normal(size=q.size) * scale])
+            y[2] += _ground_rise(rng, _oracle_contacts(ref, y).depth, wetness)
+            oracle = _oracle_contacts(ref, y)
+            _speed_seen(oracle.velocity, speed)
+            ti = float(rng.uniform(0, 1))
+            what = f"n={n} {speed}"
+            pairs.append((f"rhs {what}", comp.rhs(ti, y), ref.rhs(ti, y)))
+            pairs.append((f"jacobian {what}", comp.jacobian(ti, y), ref.jacobian(ti, y)))
+            a, b = comp.outputs(np.array([ti]), y[None]), ref.outputs(np.array([ti]), y[None])
+            for k in ("contact_point", "contact_normal", "contact_friction"):
+                pairs.append((f"{k} {what}", getattr(a, k), getattr(b, k)))
+            pairs.append((f"depth {what}", GROUND.ground_z - a.contact_point[0, :, 2],
+                          oracle.depth))  # fmt: skip
+    return pairs
+
+
+def _ground_snake() -> SnakeModel:
+    """A 2-module, 4-link chain on the ground, dry, at a small step."""
+    params = SnakeParams(n_modules=2, **ODD_PARAMS)
+    gait = Gait.constant((1.5,) * params.n_actuators)
+    s = Scenario("conformance", params, DRY, gait, duration=0.1, ground=GROUND)
+    return SnakeModel.build(s, MjcfOptions(links_per_module=4, timestep=1e-4))
+
+
+def mujoco_ground(rng: np.random.Generator, wetness: str) -> list[Pair]:
+    """The callback's tube contacts (``softsnake_mj.law.slices.contacts`` through
+    ``LawReadout.ground``: its own samples, the tube axes, their velocities, the slices'
+    tangents, angular velocities and lengths) against the oracle's contact point, normal force
+    and friction there, on a bent chain pitched and rolled a little."""
+    snake = _ground_snake()
+    m, d = snake.model, snake.data
+    slide, hinge = joint_addresses((m.njnt - 1) // 2, snake.options.root)
+    pairs = []
+    for speed, scale in SPEEDS.items():
+        for _ in range(2):
+            snake.reset()
+            d.qpos[2] = GROUND.ground_z + GROUND.contact_radius
+            tilt = np.empty(4)
+            for axis, angle in (((0.0, 1.0, 0.0), 2e-3), ((1.0, 0.0, 0.0), 0.02)):
+                mujoco.mju_axisAngle2Quat(tilt, np.array(axis), rng.uniform(-angle, angle))
+                mujoco.mju_mulQuat(d.qpos[3:7], tilt, d.qpos[3:7].copy())
+            d.qpos[slide] += rng.uniform(-2e-3, 2e-3, size=slide.size)
+            d.qpos[hinge] += rng.uniform(-0.1, 0.1, size=hinge.size)
+            d.qvel[:] = rng.normal(scale=scale, size=d.qvel.size)
+            mujoco.mj_forward(m, d)
+            ct, _ = snake.readout.ground(d)
+            d.qpos[2] += _ground_rise(rng, GROUND.ground_z - ct[slices.CP, :, 2], wetness)
+            mujoco.mj_forward(m, d)
+            ct, smp = snake.readout.ground(d)
+            t, omega = (np.repeat(smp[:, row], 2, axis=0) for row in (chain.Z, chain.W))
+            ref = ground_forces(ct[slices.CO], ct[slices.CV], t, omega, ct[slices.CS, :, 1], GROUND)
+            _speed_seen(ref.velocity, speed)
+            pairs += [
+                (f"point {speed}", ct[slices.CP], ref.point),
+                (f"normal {speed}", ct[slices.CS, :, 0], ref.normal),
+                (f"friction {speed}", ct[slices.CF], ref.friction),
+                (f"depth {speed}", GROUND.ground_z - ct[slices.CP, :, 2], ref.depth),
+            ]
+    return pairs
+
+
 @dataclass(frozen=True)
 class Implementation:
     """One row of the table: a law, what implements it (and samples it), and the check that
@@ -281,15 +450,31 @@ IMPLEMENTATIONS = (
     Implementation("volume", "compiled law (volume_law)", compiled_volume),
     Implementation("volume", "reference kernels (modal hull slices)", reference_kernels("volume")),
     Implementation("volume", "MuJoCo callback (chain hull slices)", mujoco_volume),
+    Implementation("ground", "compiled law (ground_law)", compiled_ground),
+    Implementation("ground", "reference kernels (modal tube contacts)", reference_ground),
+    Implementation("ground", "MuJoCo callback (chain tube contacts)", mujoco_ground),
 )
 
 
 def _wetness_seen(pairs: list[Pair], law: str, wetness: str) -> None:
     """The states are what they claim: nothing wet; some points wet or some slices partly
-    wet (0 < A < pi R^2); everything (nearly: a raised point of a bent body) wet."""
+    wet (0 < A < pi R^2); everything (nearly: a raised point of a bent body) wet. For the
+    ground (:data:`GROUND_STATES`): every contact above it; some within the damping depth
+    (0 < delta < delta_s); every one deeper than that."""
     full = np.pi * VOLUME.hull_radius**2
     for what, _, b in pairs:
         kind = what.split()[0]
+        if kind == "depth":
+            b = np.asarray(b, float).reshape(-1)
+            ds = GROUND.damping_depth
+            state = GROUND_STATES[wetness]
+            ok = {
+                "above": (b < 0.0).all(),
+                "touching": ((b > 0.0) & (b < ds)).any(),
+                "pressed": (b > ds).all(),
+            }[state]
+            assert ok, f"{what}: not {state} (depths {b.min():.3g} .. {b.max():.3g} m)"
+            continue
         if kind not in ("submerged", "area"):
             continue
         b = np.asarray(b, float).reshape(-1)
@@ -321,11 +506,11 @@ def test_implementation_conforms_to_the_numpy_law(impl: Implementation, wetness:
 
 
 def test_every_law_and_compiled_path_is_in_the_table() -> None:
-    """A law added to WATER_LAWS (but "none") needs its rows here: its compiled law, the
-    reference's kernels and MuJoCo's callback."""
+    """A law added to WATER_LAWS (but "none"), and the ground law, need their rows here: the
+    compiled law, the reference's kernels and MuJoCo's callback."""
     from custom_model.water import WATER_LAWS
 
-    laws = {name for name in WATER_LAWS if name != "none"}
+    laws = {name for name in WATER_LAWS if name != "none"} | {"ground"}
     for law in laws:
         names = [i.name for i in IMPLEMENTATIONS if i.law == law]
         assert len(names) == 3, (law, names)

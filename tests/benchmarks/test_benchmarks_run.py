@@ -46,22 +46,22 @@ def test_mujoco_benchmark_batches_run(water: str) -> None:
     assert math.isfinite(rate) and rate > 0.0
 
 
-def test_mujoco_benchmarks_name_the_legacy_mechanism_once() -> None:
-    """The mechanism the defaults replaced lives in benchmarks/mujoco.py (the package has no
-    such preset); the tradeoff table reads it from there, and every row of either table is a
-    valid ``MjcfOptions``."""
+def test_mujoco_benchmarks_name_the_coarse_mechanism_once() -> None:
+    """The coarse mechanism lives in benchmarks/mujoco.py (the package has no such preset);
+    the tradeoff table reads it from there, and every row of either table is a valid
+    ``MjcfOptions``."""
     bench, tradeoff = _load("mujoco"), _load("mujoco_tradeoff")
-    legacy = MjcfOptions(**bench.LEGACY_MECHANISM)
-    assert (legacy.links_per_module, legacy.actuation, legacy.integrator) == (
+    coarse = MjcfOptions(**bench.COARSE_MECHANISM)
+    assert (coarse.links_per_module, coarse.actuation, coarse.integrator) == (
         5, "spatial", "implicitfast",
     )  # fmt: skip
-    assert (legacy.root, legacy.transient_substeps) == ("tail", 1)
-    assert tradeoff.LEGACY == bench.LEGACY_MECHANISM
-    assert bench.VARIANTS["legacy"] == legacy
+    assert (coarse.root, coarse.transient_substeps) == ("tail", 1)
+    assert tradeoff.COARSE == bench.COARSE_MECHANISM
+    assert bench.VARIANTS["coarse"] == coarse
     for _, fields in tradeoff.CONFIGS:
         MjcfOptions(**fields)
-    assert [n for n, f in tradeoff.CONFIGS if f == bench.LEGACY_MECHANISM] == [
-        "legacy, law callback"
+    assert [n for n, f in tradeoff.CONFIGS if f == bench.COARSE_MECHANISM] == [
+        "coarse, law callback"
     ]
 
 

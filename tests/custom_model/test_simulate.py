@@ -63,7 +63,7 @@ def test_trajectory_has_every_field_at_30_hz(short_gait1):
         "nlu",
         "wall_s",
         "realtime_factor",
-        "n_steps",  # appended by the compiled path (issue 11): its step count, and which path ran
+        "n_steps",  # appended by the compiled path: its step count, and which path ran
         "path",
     ]
 

@@ -198,7 +198,7 @@ def test_slice_samples_match_the_reference_kinematics():
 
 # -- hydrostatics -----------------------------------------------------------------------------
 def test_drop_settles_at_the_floating_depth_with_water_force_equal_to_weight():
-    """Issue 13: the depth within 1 % of the draft R + d (0.21 mm; the chain's straight
+    """The depth within 1 % of the draft R + d (0.21 mm; the chain's straight
     slices are exact, so only the settling is left, measured 2e-8 m), the vertical water force
     = weight to 0.1 % (the damped float is at rest after 4 s: heave ~25 % of critical)."""
     traj = simulate(scenarios.drop(water=WATER, duration=4.0))
@@ -227,7 +227,7 @@ def free_oscillation(dz: float = 0.0, roll: float = 0.0) -> tuple[np.ndarray, np
 
 
 def test_heave_frequency_is_sqrt_rho_g_w_over_mu():
-    """SPEC 4b: omega_h = sqrt(rho g w / mu) = 24.25 rad/s. Issue 13 allows 10 % on MuJoCo:
+    """SPEC 4b: omega_h = sqrt(rho g w / mu) = 24.25 rad/s. MuJoCo is held to 10 %:
     the explicit step (omega dt = 0.08) shifts a frequency by O((omega dt)^2 / 24) ~ 3e-4;
     the rest is the chain's lumping of a uniform body into links (measured in docs)."""
     d = floating_depth(UNDAMPED)

@@ -1,8 +1,10 @@
 """MuJoCo Warp batch (softsnake_mj.warp) against C MuJoCo's native model, on warp's CPU device.
 
 Skipped without the ``warp`` extra. Warp compiles its kernels on the first run (30-70 s on the
-CPU device, about 40 s of CPU time; cached on disk in ~/.cache/warp afterwards); with the cache
-warm the file takes about a minute.
+CPU device, about 40 s of CPU time; cached on disk in ~/.cache/warp afterwards), once per model
+step size: every test here takes whole steps of the derived step (``WHOLE``), so the file
+compiles one set. The refined start on the device is the vector env's
+(``test_warp_vector.py``) and the sweep executor's.
 """
 
 from __future__ import annotations
@@ -20,7 +22,11 @@ from custom_model import Gait, SimulationError, scenarios  # noqa: E402
 from softsnake_mj.simulate import SnakeModel  # noqa: E402
 from softsnake_mj.warp import WarpBatch, evaluate_batch, gait_controls, run_batch  # noqa: E402
 
-OPTIONS = softsnake_mj.MjcfOptions(water="native")  # the start refined on both engines
+OPTIONS = softsnake_mj.MjcfOptions(water="native")
+# The checks of the batch's own bookkeeping take whole steps from the start: on the CPU device a
+# step costs its ~170 kernel launches, and the refined start's 16 substeps per step over its
+# first 0.25 s would make a short run cost as much as 4 s of whole steps.
+WHOLE = dataclasses.replace(OPTIONS, transient_substeps=1)
 # Four serpentine waves fast enough (periods 1.3-1.6 s) that the SPEC-6 speed window of two
 # periods fits in a short run on the slow CPU device.
 GAITS = (
@@ -30,22 +36,30 @@ GAITS = (
     Gait(1.5, 1.5, 5.0, math.pi / 2, name="w4"),
 )
 DURATION = 3.5  # s: 840 steps of 1/240 s
+# The bit-for-bit checks need no speed window: three worlds of SHORT seconds of whole steps.
+SHORT = 0.4  # s
 
 
 @pytest.fixture(scope="module")
 def batch():
     scs = [scenarios.gait_scenario(g.name, g, duration=DURATION) for g in GAITS]
-    return scs, evaluate_batch(scs, OPTIONS, device="cpu")
+    return scs, evaluate_batch(scs, WHOLE, device="cpu")
+
+
+@pytest.fixture(scope="module")
+def short_batch():
+    scs = [scenarios.gait_scenario(g.name, g, duration=SHORT) for g in GAITS[:3]]
+    return scs, evaluate_batch(scs, WHOLE, device="cpu")
 
 
 def test_batch_matches_c_mujoco_native(batch):
-    """Same model, states, controls and steps as softsnake_mj.simulate; only float32 vs
-    float64 differs, so speed and final CoM agree far inside the issue's 0.5 % and 1 mm
-    (measured: 1e-4 relative and 15 um, docs/warp.md)."""
+    """Same model, states, controls and steps as softsnake_mj.simulate (whole steps from the
+    start on both); only float32 vs float64 differs, so speed and final CoM agree far inside
+    the batch's bounds, 0.5 % and 1 mm (measured: 1e-4 relative and 15 um, docs/warp.md)."""
     scs, trajs = batch
     swims = 0
     for sc, traj in zip(scs, trajs, strict=True):
-        ref = softsnake_mj.simulate(sc, OPTIONS)
+        ref = softsnake_mj.simulate(sc, WHOLE)
         assert traj.metadata["solver"]["engine"] == "mujoco_warp"
         np.testing.assert_allclose(traj.t, ref.t, rtol=0, atol=1e-12)
         np.testing.assert_allclose(traj.pressure, ref.pressure, rtol=0, atol=1e-9)
@@ -64,25 +78,24 @@ def test_batch_matches_c_mujoco_native(batch):
     assert swims >= 2
 
 
-def test_world_does_not_depend_on_its_neighbours(batch):
+def test_world_does_not_depend_on_its_neighbours(short_batch):
     """At one batch size the worlds are independent: reversing the batch (every world gets
     other neighbours and another index) reproduces each world bit for bit."""
-    scs, trajs = batch
-    reverse = evaluate_batch(scs[::-1], OPTIONS, device="cpu")[::-1]
+    scs, trajs = short_batch
+    reverse = evaluate_batch(scs[::-1], WHOLE, device="cpu")[::-1]
     for traj, other in zip(trajs, reverse, strict=True):
         np.testing.assert_array_equal(other.com, traj.com)
         np.testing.assert_array_equal(other.bend, traj.bend)
 
 
-def test_batch_equals_single_runs(batch):
+def test_batch_equals_single_runs(short_batch):
     """The first and the last world each equal their scenario run alone, float for float: the
     native model has no constraint rows (its support is actuators), so no sum depends on the
-    batch size. (With the contact support of before, MuJoCo Warp split the constraint
-    Hessian's atomic sums by batch size and the worlds agreed to 2.6e-6 m.) Two worlds, not
-    four: a 1-world run on the CPU device costs ~20 s."""
-    scs, trajs = batch
+    batch size (a contact support would have them: MuJoCo Warp splits the constraint
+    Hessian's atomic sums by batch size, and the worlds then agree to ~1e-6 m only)."""
+    scs, trajs = short_batch
     for i in (0, len(scs) - 1):
-        (single,) = evaluate_batch([scs[i]], OPTIONS, device="cpu")
+        (single,) = evaluate_batch([scs[i]], WHOLE, device="cpu")
         np.testing.assert_array_equal(single.com, trajs[i].com)
         np.testing.assert_array_equal(single.bend, trajs[i].bend)
 
@@ -94,21 +107,19 @@ def test_divergence_names_world_and_time():
     qd0 = np.zeros(len(ok.q0))
     qd0[0] = 300.0  # m/s along x
     bad = dataclasses.replace(ok, name="bad", qd0=tuple(qd0))
-    good, err = evaluate_batch([ok, bad], OPTIONS, device="cpu", on_error="return")
+    good, err = evaluate_batch([ok, bad], WHOLE, device="cpu", on_error="return")
     assert isinstance(err, SimulationError)
-    # its first step: a substep of the refined start (dt / transient_substeps), as simulate's
-    first_step = good.metadata["solver"]["timestep"] / OPTIONS.transient_substeps
-    assert err.t == pytest.approx(first_step)
+    assert err.t == pytest.approx(good.metadata["solver"]["timestep"])  # its first step
     assert "bad" in str(err)
     assert np.all(np.isfinite(good.com))
     with pytest.raises(SimulationError, match="world 1"):
-        evaluate_batch([ok, bad], OPTIONS, device="cpu")
+        evaluate_batch([ok, bad], WHOLE, device="cpu")
 
 
 def test_run_samples_a_window_as_the_trajectory():
     """run_batch's lazy samples (a sweep's speed window) are the Trajectory's samples."""
     sc = scenarios.gait_scenario("s", GAITS[2], duration=0.2)
-    (run,) = run_batch([sc], OPTIONS, device="cpu")
+    (run,) = run_batch([sc], WHOLE, device="cpu")
     traj = run.trajectory()
     window = run.samples(3)
     np.testing.assert_array_equal(window["com"], traj.com[3:])
@@ -125,8 +136,8 @@ def test_mixed_durations_in_one_batch():
     slow = dataclasses.replace(short, name="slow", output_rate=15.0)  # samples at steps 0, 16
     long = scenarios.gait_scenario("long", GAITS[1], duration=0.2)
     cut = dataclasses.replace(long, duration=0.1)
-    a_short, a_long, a_slow = evaluate_batch([short, long, slow], OPTIONS, device="cpu")
-    b_short, b_cut, _ = evaluate_batch([short, cut, slow], OPTIONS, device="cpu")
+    a_short, a_long, a_slow = evaluate_batch([short, long, slow], WHOLE, device="cpu")
+    b_short, b_cut, _ = evaluate_batch([short, cut, slow], WHOLE, device="cpu")
     assert len(a_short.t) == 4 and len(a_long.t) == 7 and len(a_slow.t) == 2
     np.testing.assert_array_equal(a_short.com, b_short.com)
     np.testing.assert_array_equal(a_long.com[:4], b_cut.com)
@@ -173,8 +184,8 @@ def test_batch_starts_in_the_layout_of_its_options():
     state of the same options (float32 rounding: 1e-6), and the first sample's CoM and
     skin are simulate's (the free joint holds the middle link: a tail-rooted start would
     put the snake half a body away)."""
-    options = dataclasses.replace(OPTIONS, actuation="fixed", root="middle")
-    sc = scenarios.gait_scenario("s", GAITS[0], duration=0.2)
+    options = dataclasses.replace(WHOLE, actuation="fixed", root="middle")
+    sc = scenarios.gait_scenario("s", GAITS[0], duration=1 / 30)  # the start and one sample
     (run,) = run_batch([sc], options, device="cpu")
     snake = SnakeModel.build(sc, options)
     np.testing.assert_allclose(run.qpos[0], snake.data.qpos, rtol=0, atol=1e-6)
