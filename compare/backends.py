@@ -1,7 +1,8 @@
 """The one table of simulation backends (as scipy's ``solve_ivp`` ``METHODS``).
 
 ``BACKENDS`` maps a backend's name to a :class:`Backend`: how it runs a ``Scenario`` and which
-MuJoCo water modes (``MjcfOptions.water``) it can be asked for. The command line, the paper job,
+MuJoCo water modes (``MjcfOptions.water``) it can be asked for (the ground paths,
+``MjcfOptions.ground``, are :data:`MJ_GROUNDS`). The command line, the paper job,
 ``compare.report`` and ``gaitsearch`` all dispatch through :func:`run`, and every choice list of
 backends or compared water modes is read from here, so a new backend is one row of this table.
 
@@ -28,6 +29,9 @@ if TYPE_CHECKING:
 
 # The MuJoCo waters the cross-validation compares with the reference (MjcfOptions.water).
 MJ_WATERS = ("law", "native")
+# The MuJoCo ground paths it compares on the ground (MjcfOptions.ground, SPEC 4d): the ground
+# law at every step, or MuJoCo's own soft contacts.
+MJ_GROUNDS = ("law", "native")
 
 
 @dataclass(frozen=True)

@@ -1,24 +1,27 @@
-"""Documented deviations: where a MuJoCo water mode cannot follow the reference by design.
+"""Documented deviations: where a MuJoCo water or ground mode cannot follow the reference by
+design.
 
 A deviation names a water mode (``Report.mode``), a scenario and the metrics that the mode's
 physics cannot meet there, with the measured cause. A report that fails *only* those metrics is
 shown as DEVIATION (the report and the page say which metrics and why) instead of FAIL; any
 other failing metric still fails it, and the metrics keep their tolerances and verdicts. Nothing
 here moves a tolerance: it records, measured, where a native water departs from the law by
-design (a native drop's splash, the native volume variant's gait 2), so that the report shows
-it as such.
+design (a native drop's splash, the native volume variant's gait 2, the native ground's
+isotropic friction on the anisotropic crawls), so that the report shows it as such.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .crawl import CRAWL_STUDIES, isotropic, wave_of
+
 
 @dataclass(frozen=True)
 class Deviation:
     """A MuJoCo water mode's known, measured departure from the reference on one scenario."""
 
-    mode: str  # Report.mode, e.g. "native"
+    mode: str  # Report.mode, e.g. "native", "ground/native"
     scenario: str  # Scenario.name, e.g. "drop"
     metrics: tuple[str, ...]
     why: str
@@ -50,6 +53,51 @@ DEVIATIONS: tuple[Deviation, ...] = (
         "docs/volume.md, 'The native approximation'",
     ),
 )
+
+
+# The metrics that the friction law moves: every path, the speed and direction, the friction's
+# total. The shape (bend, extension) follows the pressures and the normal force the weight, so a
+# native crawl that fails those is no deviation of the friction: it fails.
+FRICTION_METRICS = (
+    "head_rms",
+    "head_max",
+    "tail_rms",
+    "tail_max",
+    "com_rms",
+    "com_max",
+    "heading_rms",
+    "speed_error",
+    "swimming_heading",
+    "ground_fxy_rms",
+)
+ANISOTROPIC_FRICTION = (
+    "MuJoCo's contact friction is symmetric in each tangent direction: the native contacts "
+    "take one coefficient along the tube, the mean of the law's mu_forward and mu_backward "
+    "(softsnake_mj.model.native_ground.native_friction), so a slip towards the head meets the "
+    "friction of a slip towards the tail. The law's snake skin grips a slip tail first "
+    "(mu_backward 0.14) harder than one head first (mu_forward 0.11), and a crawl's thrust is "
+    "made of such asymmetries: an extension wave ratchets on it alone, a serpentine wave's "
+    "axial slip is biased by it. The native path cannot crawl as the law does on these "
+    "studies by design; it is judged on the isotropic studies, where its friction is the law's."
+)
+
+
+def _crawl_deviations() -> tuple[Deviation, ...]:
+    """The native ground on every anisotropic crawl (``compare.crawl``)."""
+    return tuple(
+        Deviation(
+            "ground/native",
+            name,
+            FRICTION_METRICS,
+            ANISOTROPIC_FRICTION,
+            "docs/validation.md, 'Crawling'",
+        )
+        for name in CRAWL_STUDIES
+        if wave_of(name) is not None and not isotropic(name)
+    )
+
+
+DEVIATIONS += _crawl_deviations()
 
 
 def deviation_of(mode: str, scenario: str, failed: list[str]) -> Deviation | None:

@@ -5,13 +5,20 @@ builder of
 the :class:`~custom_model.scenarios.Scenario` both backends run. The envelope spans module
 counts 1-6, stiffness and damping x0.5 / x2, drag C_D and the support k_w, c_w x0.5 / x2,
 omega 0.25-2 rad/s, delta 0-pi, stepped and faded-in starts (``Gait.ramp_time``), smooth random
-pressure sequences and drops of other masses and heights. Durations are 3 gait periods (SPEC 6
-measures the speed over the last two), 3 s for a drop (it floats by ~1.5 s) and 8 s for a random
-sequence (its gait runs the reference's numpy path, ~10x slower than the compiled wave).
+pressure sequences and drops of other masses and heights; the "ground" group crawls on dry land
+(SPEC 4d): the ground law's friction coefficients (x2, isotropic), stiffness k_g (x0.5, x2),
+slip speed v_s (x0.5), module counts 2 and 5, omega 2 rad/s and an extension wave. Durations
+are 3 gait periods (SPEC 6 measures the speed over the last two), 3 s for a drop (it floats by
+~1.5 s) and 8 s for a random sequence (its gait runs the reference's numpy path, ~10x slower than
+the compiled wave).
 
 :func:`run_envelope` runs the cases on both backends, for each MuJoCo water mode at its default
-``MjcfOptions``, and judges them against ``compare.tolerances.ENVELOPE_TARGETS``; :data:`QUICK`
-names the subset the tests use. ``compare.envelope_page`` writes the report.
+``MjcfOptions``, and judges them against ``compare.tolerances.ENVELOPE_TARGETS``; a ground case
+runs each mode as its MuJoCo ground path (``MjcfOptions.ground``), judged against
+``compare.tolerances.CRAWL_TARGETS``, and on "native" only where the law's friction is isotropic
+(MuJoCo's one coefficient: the documented deviation of ``compare.deviations``). :data:`QUICK` and
+:data:`GROUND_QUICK` name the subsets the tests use. ``compare.envelope_page`` writes the
+report.
 """
 
 from __future__ import annotations
@@ -27,14 +34,21 @@ import numpy as np
 from custom_model import scenarios
 from custom_model.errors import SimulationError
 from custom_model.gaits import PAPER_GAITS, Gait
-from custom_model.params import SnakeParams, WaterParams
+from custom_model.params import GroundParams, SnakeParams, WaterParams
 from custom_model.scenarios import Scenario
 from softsnake_mj.options import MjcfOptions
 
 from .backends import MJ_WATERS
-from .metrics import speed_metric_name
+from .crawl import DRY, ISOTROPIC
+from .metrics import crawl_speed_error, speed_metric_name
 from .report import Report, compare_backends, run_reference
-from .tolerances import ENVELOPE_SPEED_FLOOR, ENVELOPE_TARGETS, TOLERANCES, Tolerance
+from .tolerances import (
+    CRAWL_TARGETS,
+    ENVELOPE_SPEED_FLOOR,
+    ENVELOPE_TARGETS,
+    TOLERANCES,
+    Tolerance,
+)
 
 GROUPS = (
     "paper",
@@ -46,6 +60,7 @@ GROUPS = (
     "start",
     "random",
     "drop",
+    "ground",
 )
 BASE_OMEGA = 1.0  # rad/s: twice the paper's, so a 3-period case lasts 18.8 s, not 37.7 s
 BASE_DELTA = math.pi / 4  # rad: between the paper's pi/8 and pi/3
@@ -66,10 +81,12 @@ class Case:
         group: the dimension it probes, one of :data:`GROUPS`.
         build: ``build() -> Scenario`` (the same for both backends).
         note: one line for the report (what differs from the base case).
-        mj_params, mj_water: factors ``((field, factor), ...)`` applied to MuJoCo's copy of
-            the scenario only (``SnakeParams`` / ``WaterParams`` fields): a planted
-            discrepancy, the way to show that the envelope's targets can fail. Empty for every
-            case of :func:`cases`.
+        mj_params, mj_water, mj_ground: factors ``((field, factor), ...)`` applied to
+            MuJoCo's copy of the scenario only (``SnakeParams`` / ``WaterParams`` /
+            ``GroundParams`` fields): a planted discrepancy, the way to show that the
+            envelope's targets can fail. Empty for every case of :func:`cases`.
+        modes: the MuJoCo modes (of ``run_envelope``'s waters) the case runs on; empty: all
+            (a ground case with anisotropic friction runs on "law" only).
     """
 
     name: str
@@ -78,10 +95,19 @@ class Case:
     note: str = ""
     mj_params: Factors = ()
     mj_water: Factors = ()
+    mj_ground: Factors = ()
+    modes: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.group not in GROUPS:
             raise ValueError(f"Case.group must be one of {GROUPS}, got {self.group!r}")
+        bad = [m for m in self.modes if m not in MJ_WATERS]
+        if bad:
+            raise ValueError(f"Case.modes must be a subset of {MJ_WATERS}, got {self.modes}")
+
+    def runs_on(self, mode: str) -> bool:
+        """Whether the case runs on the MuJoCo mode ``mode``."""
+        return not self.modes or mode in self.modes
 
     def scenario(self) -> Scenario:
         """The scenario the reference runs (named after the case)."""
@@ -90,18 +116,24 @@ class Case:
     def mj_scenario(self, scenario: Scenario | None = None) -> Scenario | None:
         """MuJoCo's scenario when a discrepancy is planted (``mj_params``/``mj_water``), else
         None (MuJoCo runs :meth:`scenario`)."""
-        if not (self.mj_params or self.mj_water):
+        if not (self.mj_params or self.mj_water or self.mj_ground):
             return None
         sc = scenario or self.scenario()
         params = _scaled(sc.params, self.mj_params)
         water = _scaled(sc.water, self.mj_water)
-        return dataclasses.replace(sc, params=params, water=water)
+        ground = _scaled(sc.ground, self.mj_ground) if sc.ground is not None else None
+        return dataclasses.replace(sc, params=params, water=water, ground=ground)
 
-    def planted(self, *, params: Factors = (), water: Factors = ()) -> Case:
+    def planted(self, *, params: Factors = (), water: Factors = (), ground: Factors = ()) -> Case:
         """This case with a discrepancy planted in MuJoCo's scenario (e.g. ``water=
-        (("drag_coefficient", 1.5),)``); the name gains a ``+planted`` suffix."""
+        (("drag_coefficient", 1.5),)``, ``ground=(("mu_lateral", 1.5),)``); the name gains a
+        ``+planted`` suffix."""
         return dataclasses.replace(
-            self, name=f"{self.name}+planted", mj_params=params, mj_water=water
+            self,
+            name=f"{self.name}+planted",
+            mj_params=params,
+            mj_water=water,
+            mj_ground=ground,
         )
 
 
@@ -190,6 +222,29 @@ def random_case(n_modules: int, seed: int, duration: float = RANDOM_DURATION) ->
     return dataclasses.replace(start, gait=gait)
 
 
+def ground_case(
+    omega: float = BASE_OMEGA,
+    delta: float = BASE_DELTA,
+    *,
+    actuator_phase: float = math.pi,
+    ground: GroundParams | None = None,
+    params: SnakeParams | None = None,
+    periods: float = WAVE_PERIODS,
+) -> Scenario:
+    """A wave crawling on dry land from rest on the ground (``scenarios.crawl``) for
+    ``periods`` periods [rad/s, rad, rad]; ``ground`` defaults to ``GroundParams()``."""
+    gait = Gait(omega=omega, delta=delta, name="crawl", actuator_phase=actuator_phase)
+    return scenarios.crawl(gait, params, ground, DRY, periods * gait.period)
+
+
+def _scale_ground(factors: dict[str, float]) -> GroundParams:
+    base = GroundParams()
+    return dataclasses.replace(base, **{k: getattr(base, k) * f for k, f in factors.items()})
+
+
+MU = ("mu_forward", "mu_backward", "mu_lateral")
+
+
 def _p(**kw: float) -> SnakeParams:
     return SnakeParams(**kw)
 
@@ -208,7 +263,7 @@ P = functools.partial
 
 
 def cases() -> list[Case]:
-    """The full envelope, in report order (34 cases)."""
+    """The full envelope, in report order (34 cases afloat, 10 on the ground)."""
     out = [
         Case("paper_gait1", "paper", P(paper_case, "gait1"), "the paper's gait 1 (omega 0.5)"),
         Case("paper_gait2", "paper", P(paper_case, "gait2"), "the paper's gait 2 (delta pi/3)"),
@@ -248,25 +303,106 @@ def cases() -> list[Case]:
         Case("drop_low", "drop", P(drop_case, 0.1), "from 0.1 m"),
         Case("drop_high", "drop", P(drop_case, 0.6), "from 0.6 m"),
     ]
-    return out
+    return out + ground_cases()
+
+
+LAW_ONLY = ("law",)  # the anisotropic ground cases: native cannot express their friction
+
+
+def ground_cases() -> list[Case]:
+    """The envelope's crawls (group "ground"): the base crawl (omega 1, delta pi/4, the
+    ground law's defaults) and one dimension changed at a time."""
+    g = "ground"
+    iso = ISOTROPIC
+    return [
+        Case("ground_base", g, P(ground_case), "crawl, omega 1, delta pi/4", modes=LAW_ONLY),
+        Case(
+            "ground_iso",
+            g,
+            P(ground_case, ground=iso),
+            "isotropic friction (mu 0.14)",
+        ),
+        Case(
+            "ground_mu_x2",
+            g,
+            P(ground_case, ground=_scale_ground(dict.fromkeys(MU, 2.0))),
+            "all three mu x2",
+            modes=LAW_ONLY,
+        ),
+        Case(
+            "ground_kg_x0.5",
+            g,
+            P(ground_case, ground=_scale_ground({"stiffness": 0.5})),
+            "k_g x0.5",
+            modes=LAW_ONLY,
+        ),
+        Case(
+            "ground_kg_x2",
+            g,
+            P(ground_case, ground=_scale_ground({"stiffness": 2.0})),
+            "k_g x2",
+            modes=LAW_ONLY,
+        ),
+        Case(
+            "ground_slip_x0.5",
+            g,
+            P(ground_case, ground=_scale_ground({"slip_speed": 0.5})),
+            "v_s x0.5 (1 mm/s)",
+            modes=LAW_ONLY,
+        ),
+        Case(
+            "ground_modules_2",
+            g,
+            P(ground_case, params=_p(n_modules=2)),
+            "2 modules",
+            modes=LAW_ONLY,
+        ),
+        Case(
+            "ground_modules_5",
+            g,
+            P(ground_case, params=_p(n_modules=5)),
+            "5 modules",
+            modes=LAW_ONLY,
+        ),
+        Case("ground_omega_2", g, P(ground_case, 2.0), "omega 2 rad/s (9.4 s)", modes=LAW_ONLY),
+        Case(
+            "ground_extension",
+            g,
+            P(ground_case, actuator_phase=0.0),
+            "extension wave (actuator phase 0)",
+            modes=LAW_ONLY,
+        ),
+    ]
 
 
 # The subset the tests and ``softsnake validate --quick`` run: a fast wave (speed measured), a
-# random sequence and a drop, ~20 s simulated in all.
+# random sequence and a drop, ~20 s simulated in all; and on the ground (GROUND_QUICK) the fast
+# crawl on the law path, 9.4 s.
 QUICK = ("omega_2", "random_2", "drop_low")
+GROUND_QUICK = ("ground_omega_2",)
+TERRAINS = ("all", "water", "ground")  # select's terrain: every case, afloat, on the ground
 
 
-def select(names: Sequence[str] | None = None, *, quick: bool = False) -> list[Case]:
-    """The cases called ``names`` (all when None; :data:`QUICK` when ``quick``), in envelope
-    order.
+def select(
+    names: Sequence[str] | None = None, *, quick: bool = False, terrain: str = "all"
+) -> list[Case]:
+    """The cases called ``names`` (all when None; :data:`QUICK` and :data:`GROUND_QUICK`
+    when ``quick``), in envelope order, of the ``terrain``: "all", "water" (every group but
+    "ground") or "ground".
 
     Raises:
-        ValueError: an unknown name (the message lists the known ones).
+        ValueError: an unknown name (the message lists the known ones) or terrain.
     """
-    every = cases()
-    wanted = QUICK if quick else names
+    if terrain not in TERRAINS:
+        raise ValueError(f"terrain must be one of {TERRAINS}, got {terrain!r}")
+    every = [
+        c for c in cases() if terrain == "all" or (c.group == "ground") == (terrain == "ground")
+    ]
+    wanted = (*QUICK, *GROUND_QUICK) if quick else names
     if wanted is None:
         return every
+    if quick:
+        return [c for c in every if c.name in set(wanted)]
     known = {c.name: c for c in every}
     bad = [n for n in wanted if n not in known]
     if bad:
@@ -289,16 +425,25 @@ ERRORS = (
 )
 
 
-def target(water: str, error: str) -> Tolerance:
-    """The target of ``error`` for the water mode: ``ENVELOPE_TARGETS`` (speed, head, CoM: the
-    verdict), else the paper job's tolerance of that metric (shape and forces: shown, not
-    judged)."""
-    return ENVELOPE_TARGETS.get(water, {}).get(error) or TOLERANCES[error]
+def targets(water: str, ground: bool = False) -> dict[str, Tolerance]:
+    """The judged targets of the mode: ``ENVELOPE_TARGETS`` afloat, ``CRAWL_TARGETS`` on the
+    ground."""
+    return (CRAWL_TARGETS if ground else ENVELOPE_TARGETS).get(water, {})
+
+
+def target(water: str, error: str, ground: bool = False) -> Tolerance:
+    """The target of ``error`` for the water mode (on the ground: the ground path):
+    ``ENVELOPE_TARGETS`` (``CRAWL_TARGETS``: speed, head, CoM: the verdict), else the paper
+    job's tolerance of that metric (shape and forces: shown, not judged)."""
+    return targets(water, ground).get(error) or TOLERANCES[error]
 
 
 def speed_error(scenario: Scenario, v_reference: float, v_mujoco: float) -> float:
     """|v_mujoco - v_reference| / max(v_reference, floor) [-], the floor
-    ``ENVELOPE_SPEED_FLOOR`` body lengths per gait period (why: ``compare.tolerances``)."""
+    ``ENVELOPE_SPEED_FLOOR`` body lengths per gait period (on the ground the crawl's floor,
+    ``CRAWL_SPEED_FLOOR``: ``compare.metrics.crawl_speed_error``; why: ``compare.tolerances``)."""
+    if scenario.ground is not None:
+        return crawl_speed_error(scenario, v_reference, v_mujoco)
     length = scenario.params.n_modules * scenario.params.rest_length
     floor = ENVELOPE_SPEED_FLOOR * length / scenario.gait.period
     return abs(v_mujoco - v_reference) / max(v_reference, floor)
@@ -349,10 +494,11 @@ def judge(case: Case, water: str, report: Report) -> Row:
     if speed is not None:
         speeds = {"reference": speed.reference, "mujoco": speed.mujoco}
         errors["speed_error"] = speed_error(report.scenario, speed.reference, speed.mujoco)
+    ground = report.scenario.ground is not None
     verdict = {
-        e: bool(math.isfinite(v) and target(water, e).passes(v))
+        e: bool(math.isfinite(v) and target(water, e, ground).passes(v))
         for e, v in errors.items()
-        if v is not None and e in ENVELOPE_TARGETS.get(water, {})
+        if v is not None and e in targets(water, ground)
     }
     # The stepping's own factor (solver metadata), as compare.tradeoff reports it; else the
     # whole run's (model build and sampling included).
@@ -365,18 +511,22 @@ def judge(case: Case, water: str, report: Report) -> Row:
     )
 
 
-def summarise(rows: Sequence[Row]) -> dict:
+def summarise(rows: Sequence[Row], water: str | None = None) -> dict:
     """Per error: the worst and median value over the rows that have it, how many meet the
-    target, of how many; and the count of rows passing every target."""
+    target, of how many; and the count of rows passing every target (``water``: the rows'
+    mode, of the first row when None; a mode may have no rows, its cases all ground cases it
+    does not run)."""
     out: dict = {"cases": len(rows), "passed": sum(r.passed for r in rows)}
-    water = rows[0].water if rows else ""
+    if water is None:
+        water = rows[0].water if rows else "law"
     for e in ERRORS:
-        vals = [r.errors[e] for r in rows if r.errors.get(e) is not None]
-        tol = target(water, e)
+        have = [r for r in rows if r.errors.get(e) is not None]
+        vals = [r.errors[e] for r in have]
+        tol = target(water, e)  # afloat and on the ground the judged targets are alike
         out[e] = {
             "worst": float(np.max(vals)) if vals else None,
             "median": float(np.median(vals)) if vals else None,
-            "within": sum(tol.passes(v) for v in vals),
+            "within": sum(target(water, e, r.group == "ground").passes(r.errors[e]) for r in have),
             "of": len(vals),
             "target": tol.hi,
             "judged": e in ENVELOPE_TARGETS.get(water, {}),
@@ -400,7 +550,7 @@ class Envelope:
 
     @property
     def summary(self) -> dict[str, dict]:
-        return {w: summarise(self.rows_of(w)) for w in self.waters}
+        return {w: summarise(self.rows_of(w), w) for w in self.waters}
 
     @property
     def passed(self) -> bool:
@@ -420,11 +570,17 @@ class Envelope:
 
 def failed_row(case: Case, water: str, exc: SimulationError, wall: dict[str, float]) -> Row:
     """The row of a MuJoCo run that diverged: every target failed."""
-    verdict = {e: False for e in ENVELOPE_TARGETS.get(water, {})}
+    verdict = {e: False for e in targets(water, case.group == "ground")}
     errors = dict.fromkeys(ERRORS)
     return Row(
         case.name, case.group, case.note, water, errors, {}, verdict, wall, math.nan, str(exc)
     )
+
+
+def ground_options(options: MjcfOptions, mode: str) -> MjcfOptions:
+    """``options`` of the water mode ``mode`` for a dry-land crawl: the same mode as the
+    MuJoCo ground path (``MjcfOptions.ground``), no water to execute."""
+    return dataclasses.replace(options, water="law", native=None, ground=mode)
 
 
 def run_envelope(
@@ -446,9 +602,14 @@ def run_envelope(
     opts = {w: (options or {}).get(w) or MjcfOptions(water=w) for w in waters}
     rows = []
     for i, case in enumerate(selected, 1):
+        if not any(case.runs_on(w) for w in opts):
+            continue
         scenario = case.scenario()
         reference, wall_ref = run_reference(scenario)
-        for w, opt in opts.items():
+        for w, base in opts.items():
+            if not case.runs_on(w):
+                continue
+            opt = ground_options(base, w) if scenario.ground is not None else base
             try:
                 rep = compare_backends(
                     scenario, opt, reference=reference, mj_scenario=case.mj_scenario(scenario)

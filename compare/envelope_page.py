@@ -165,7 +165,10 @@ def envelope_section(env: Envelope) -> str:
             f"<h2>Validation envelope {verdict}</h2>",
             f"<p>{esc(head)}. A case passes when its speed error and head and CoM path RMS meet "
             "the targets of <code>compare.tolerances.ENVELOPE_TARGETS</code>; the "
-            "shape and force errors are shown against the paper job's tolerances.</p>",
+            "shape and force errors are shown against the paper job's tolerances. The crawls "
+            "of the group <code>ground</code> run each mode as its MuJoCo ground path "
+            "(<code>MjcfOptions.ground</code>) against <code>CRAWL_TARGETS</code>, on "
+            "native only on isotropic friction (its one coefficient).</p>",
             f'<p class="note">MuJoCo options (the defaults when it ran): {opts}</p>',
             table(
                 ["water", "error", "worst", "median", "within", "target", "judged by"],

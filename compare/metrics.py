@@ -10,9 +10,15 @@ import numpy as np
 from custom_model.scenarios import Scenario
 from custom_model.trajectory import Trajectory
 
-from .tolerances import TOLERANCES, Tolerance
+from .tolerances import (
+    CRAWL_SPEED_FLOOR,
+    CRAWL_TARGETS,
+    GROUND_TOLERANCES,
+    TOLERANCES,
+    Tolerance,
+)
 
-GROUPS = ("trajectory", "water", "speed")
+GROUPS = ("trajectory", "water", "ground", "speed")
 
 
 @dataclass(frozen=True)
@@ -20,8 +26,9 @@ class Metric:
     """One compared quantity.
 
     Attributes:
-        name: key in ``TOLERANCES``.
-        group: "trajectory", "water" or "speed".
+        name: key in ``TOLERANCES`` (or, on the ground, ``GROUND_TOLERANCES`` and the
+            crawl targets ``CRAWL_TARGETS``).
+        group: "trajectory", "water", "ground" or "speed".
         description: what is measured, with its unit.
         value: the compared number (a difference, a ratio, ...) checked against the tolerance.
         reference, mujoco: the quantity on each backend where it exists on its own (None when
@@ -56,9 +63,10 @@ def metric(
     value: float,
     reference: float | None = None,
     mujoco: float | None = None,
+    tolerance: Tolerance | None = None,
 ) -> Metric:
-    """A metric with the tolerance of ``TOLERANCES[name]`` applied."""
-    tol = TOLERANCES[name]
+    """A metric with ``tolerance`` applied (default ``TOLERANCES[name]``)."""
+    tol = tolerance or TOLERANCES[name]
     value = float(value)
     passed = math.isfinite(value) and tol.passes(value)
     ref = None if reference is None else float(reference)
@@ -104,15 +112,29 @@ def settled_window(scenario: Scenario, t: np.ndarray) -> np.ndarray:
     return mask
 
 
-def trajectory_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[Metric]:
-    """Paths of head, tail and CoM, bend angles, extensions and heading."""
+def trajectory_metrics(
+    scenario: Scenario,
+    ref: Trajectory,
+    mj: Trajectory,
+    targets: dict[str, Tolerance] | None = None,
+) -> list[Metric]:
+    """Paths of head, tail and CoM, bend angles, extensions and heading; ``targets`` replace
+    the tolerances of the metrics they name (a crawl's ``CRAWL_TARGETS``)."""
+    targets = targets or {}
     length = scenario.params.n_modules * scenario.params.rest_length
     out = []
     for part in ("head", "tail", "com"):
         d = _distance(getattr(ref, part), getattr(mj, part)) / length
         label = {"head": "head", "tail": "tail", "com": "centre of mass"}[part]
+        name = f"{part}_rms"
         out.append(
-            metric(f"{part}_rms", "trajectory", f"RMS {label} distance / body length [-]", _rms(d))
+            metric(
+                name,
+                "trajectory",
+                f"RMS {label} distance / body length [-]",
+                _rms(d),
+                tolerance=targets.get(name),
+            )
         )
         out.append(
             metric(f"{part}_max", "trajectory", f"max {label} distance / body length [-]", d.max())
@@ -251,26 +273,83 @@ def skipped_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> dict
     """Metrics of the scenario's law that could not be computed, with the reason."""
     if scenario.water.model == "volume" and (ref.slice_area is None or mj.slice_area is None):
         return {"displaced_volume_rms": NO_SLICES}
+    if scenario.ground is not None and _spans_window(scenario, ref):
+        v = ref.swimming_speed(scenario.gait.period)
+        floor = crawl_speed_floor(scenario)
+        if v < floor:
+            return {"swimming_heading": NO_DIRECTION.format(v=1e3 * v, floor=1e3 * floor)}
     return {}
 
 
-def speed_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[Metric]:
-    """Swimming speed (SPEC 6) and direction; empty unless the run spans two gait periods."""
+# Why a crawl's direction is left out: the direction of a displacement smaller than the speed
+# floor's (CRAWL_SPEED_FLOOR) is not resolved by paths that agree to the targets.
+NO_DIRECTION = (
+    "swimming_heading: skipped, the reference crawls {v:.3g} mm/s, slower than the speed floor "
+    "{floor:.3g} mm/s (compare.tolerances.CRAWL_SPEED_FLOOR): a displacement that small has no "
+    "direction the path targets resolve"
+)
+
+
+def _spans_window(scenario: Scenario, ref: Trajectory) -> bool:
+    """Whether the run covers the speed window (two gait periods)."""
     period = scenario.gait.period
-    if not (math.isfinite(period) and ref.t[-1] - ref.t[0] >= 2 * period - 1e-9):
+    return math.isfinite(period) and ref.t[-1] - ref.t[0] >= 2 * period - 1e-9
+
+
+def crawl_speed_floor(scenario: Scenario) -> float:
+    """The crawl speed error's floor [m/s]: ``CRAWL_SPEED_FLOOR`` body lengths per gait
+    period (why: ``compare.tolerances``)."""
+    length = scenario.params.n_modules * scenario.params.rest_length
+    return CRAWL_SPEED_FLOOR * length / scenario.gait.period
+
+
+def crawl_speed_error(scenario: Scenario, v_reference: float, v_mujoco: float) -> float:
+    """|v_mujoco - v_reference| / max(v_reference, floor) [-] (:func:`crawl_speed_floor`)."""
+    return abs(v_mujoco - v_reference) / max(v_reference, crawl_speed_floor(scenario))
+
+
+def speed_metrics(
+    scenario: Scenario,
+    ref: Trajectory,
+    mj: Trajectory,
+    targets: dict[str, Tolerance] | None = None,
+) -> list[Metric]:
+    """Swimming (or crawling) speed (SPEC 6) and direction; empty unless the run spans two
+    gait periods. On the ground the speed is judged as the error of :func:`crawl_speed_error`
+    against ``targets["speed_error"]``, and the direction only above the speed floor."""
+    if not _spans_window(scenario, ref):
         return []
+    period = scenario.gait.period
     vr, vm = ref.swimming_speed(period), mj.swimming_speed(period)
-    ratio = vm / vr if vr > 0 else math.inf
     hr, hm = ref.swimming_heading(period), mj.swimming_heading(period)
-    return [
-        metric(
-            speed_metric_name(scenario),
-            "speed",
-            "swimming speed, last two periods: MuJoCo / reference [-] (backends: m/s)",
-            ratio,
-            vr,
-            vm,
-        ),
+    if scenario.ground is not None:
+        out = [
+            metric(
+                "speed_error",
+                "speed",
+                "crawling speed, last two periods: |MuJoCo - reference| / max(reference, floor) "
+                "[-] (backends: m/s)",
+                crawl_speed_error(scenario, vr, vm),
+                vr,
+                vm,
+                tolerance=(targets or CRAWL_TARGETS["law"])["speed_error"],
+            )
+        ]
+        if vr < crawl_speed_floor(scenario):
+            return out  # no direction to compare (skipped_metrics says why)
+    else:
+        ratio = vm / vr if vr > 0 else math.inf
+        out = [
+            metric(
+                speed_metric_name(scenario),
+                "speed",
+                "swimming speed, last two periods: MuJoCo / reference [-] (backends: m/s)",
+                ratio,
+                vr,
+                vm,
+            )
+        ]
+    out.append(
         metric(
             "swimming_heading",
             "speed",
@@ -278,22 +357,96 @@ def speed_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[M
             abs(math.degrees(_wrap(hr - hm))),
             math.degrees(hr),
             math.degrees(hm),
-        ),
-    ]
+        )
+    )
+    return out
 
 
 def speed_metric_name(scenario: Scenario) -> str:
-    """The speed ratio's metric: "speed_ratio_volume" (10 %) under the volume law."""
+    """The speed's metric: "speed_ratio_volume" (10 %) under the volume law, "speed_error" on
+    the ground (the crawl targets), else "speed_ratio"."""
+    if scenario.ground is not None:
+        return "speed_error"
     return "speed_ratio_volume" if scenario.water.model == "volume" else "speed_ratio"
 
 
-def all_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[Metric]:
-    """Every metric of one scenario, trajectories first."""
+def _ground_metric(name: str, description: str, value: float, ref=None, mj=None) -> Metric:
+    return metric(name, "ground", description, value, ref, mj, GROUND_TOLERANCES[name])
+
+
+def ground_metrics(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> list[Metric]:
+    """Total ground forces over time (normal, friction) and the support against the weight
+    at rest or over the last period; empty when either trajectory has no contacts."""
+    if ref.contact_normal is None or mj.contact_normal is None:
+        return []
+    weight = scenario.params.weight
+    gr, gm = ref.ground_force, mj.ground_force
+    out = [
+        _ground_metric(
+            "ground_fz_rms",
+            "RMS difference of total normal ground force / weight [-] (backends: mean / W)",
+            _rms(gr[:, 2] - gm[:, 2]) / weight,
+            gr[:, 2].mean() / weight,
+            gm[:, 2].mean() / weight,
+        ),
+        _ground_metric(
+            "ground_fxy_rms",
+            "RMS difference of total friction force / weight [-] (backends: RMS / W)",
+            _rms(_distance(gr[:, :2], gm[:, :2])) / weight,
+            _rms(np.linalg.norm(gr[:, :2], axis=1)) / weight,
+            _rms(np.linalg.norm(gm[:, :2], axis=1)) / weight,
+        ),
+    ]
+    win = settled_window(scenario, ref.t)
+    if not np.all(ref.contact_normal[win].sum(axis=1) > 0):
+        return out  # not on the ground yet (a drop cut short): no support to check
+    sup_r = gr[win, 2].mean() / weight - 1.0
+    sup_m = gm[win, 2].mean() / weight - 1.0
+    out.append(
+        _ground_metric(
+            "ground_support",
+            "max |mean normal ground force / weight - 1| at rest or over the last period [-] "
+            "(backends: each)",
+            max(abs(sup_r), abs(sup_m)),
+            sup_r,
+            sup_m,
+        )
+    )
+    return out
+
+
+def crawl_targets(mode: str | None) -> dict[str, Tolerance]:
+    """The crawl targets of a MuJoCo ground path ("law", "native"; None: "law")."""
+    key = mode or "law"
+    if key not in CRAWL_TARGETS:
+        raise ValueError(f"ground mode must be one of {tuple(CRAWL_TARGETS)}, got {mode!r}")
+    return CRAWL_TARGETS[key]
+
+
+def all_metrics(
+    scenario: Scenario, ref: Trajectory, mj: Trajectory, ground: str | None = None
+) -> list[Metric]:
+    """Every metric of one scenario, trajectories first.
+
+    Args:
+        ground: the MuJoCo ground path that ran ("law" or "native", ``MjcfOptions.ground``;
+            None: "law"), whose ``CRAWL_TARGETS`` judge a scenario with a ground; the water
+            metrics are left out on dry land (``WaterParams(model="none")``: no water force).
+    """
     check_aligned(ref, mj)
+    if scenario.ground is None:
+        return (
+            trajectory_metrics(scenario, ref, mj)
+            + water_metrics(scenario, ref, mj)
+            + speed_metrics(scenario, ref, mj)
+        )
+    targets = crawl_targets(ground)
+    water = water_metrics(scenario, ref, mj) if scenario.water.model != "none" else []
     return (
-        trajectory_metrics(scenario, ref, mj)
-        + water_metrics(scenario, ref, mj)
-        + speed_metrics(scenario, ref, mj)
+        trajectory_metrics(scenario, ref, mj, targets)
+        + water
+        + ground_metrics(scenario, ref, mj)
+        + speed_metrics(scenario, ref, mj, targets)
     )
 
 

@@ -1,4 +1,5 @@
-"""The main job: the paper's three studies on both backends, cross-validated, in one report."""
+"""The main job: the paper's three studies on both backends, cross-validated, in one report;
+on the ground (``Job(terrain="ground")``) the crawling studies of ``compare.crawl`` instead."""
 
 from __future__ import annotations
 
@@ -15,12 +16,22 @@ from custom_model.trajectory import Trajectory
 from softsnake_mj.options import MjcfOptions
 
 from . import page
-from .backends import MJ_WATERS
+from .backends import MJ_GROUNDS, MJ_WATERS
 from .calibration import calibrate_native
 from .convergence import DEFAULT_LINKS, convergence_study
+from .crawl import CRAWL_STUDIES, REFINE_STUDY, crawl_study, is_crawl, refinement_study
 from .report import CrossValidation, compare_backends, run_reference
 
 STUDIES = ("drop", "gait1", "gait2")
+TERRAINS = ("water", "ground")  # Job.terrain: the swimming studies, or the crawling ones
+TERRAIN_STUDIES = {"water": STUDIES, "ground": CRAWL_STUDIES}
+GROUND_VIDEO_FPS = 15.0  # a 3.6 mm/s crawl moves 0.24 mm between frames
+# Why the swimming job's convergence study and native calibration do not run on the ground.
+GROUND_SWIM_ONLY = (
+    "convergence study and native calibration skipped: both are the swimming job's (gait 1 "
+    "and gait 2 afloat, the native water's coefficients); the ground job refines the law "
+    "path's step and chain on {study} instead"
+)
 # Why the native calibration does not run under another law than the paper's.
 NO_CALIBRATION = (
     "native calibration skipped: it fits the coefficients of the points law's native "
@@ -34,8 +45,17 @@ def study(name: str, law: str = "points", duration: float | None = None) -> Scen
 
     Under "points" it is ``scenarios.by_name`` (the paper's water, unchanged); any other law
     gets ``WaterParams(model=law)`` with the default hull and drag fields (SPEC 4b), and the
-    gaits then start from that law's floating equilibrium.
+    gaits then start from that law's floating equilibrium. A crawl study
+    (``compare.crawl.CRAWL_STUDIES``) runs on dry land: ``law`` must then be "points" (the
+    default, ignored) or "none".
     """
+    if is_crawl(name):
+        if law not in ("points", "none"):
+            raise ValueError(
+                f"{name} is a crawl on dry land (WaterParams(model='none')); the water law "
+                f"{law!r} is for the swimming studies"
+            )
+        return crawl_study(name, duration)
     if law not in WATER_MODELS:
         raise ValueError(f"unknown water law {law!r}; choose one of {WATER_MODELS}")
     if law == "points":
@@ -51,10 +71,16 @@ class Job:
     """What a cross-validation run does (defaults: the full paper job).
 
     Attributes:
-        scenarios: names of the studies to run ("drop", "gait1", "gait2").
+        scenarios: names of the studies to run (None: the terrain's, ``TERRAIN_STUDIES``:
+            "drop", "gait1", "gait2" afloat, ``compare.crawl.CRAWL_STUDIES`` on the ground).
+        terrain: "water" (the paper's swimming studies) or "ground" (the crawling studies of
+            ``compare.crawl``, on dry land).
         law: the water law of every study on both backends (``WaterParams.model``: "points",
-            the paper's, "volume", SPEC 4b, or "none").
-        waters: MuJoCo water models to compare against the reference.
+            the paper's, "volume", SPEC 4b, or "none"); on the ground dry land ("points", the
+            default, or "none").
+        waters: MuJoCo water models to compare against the reference (afloat).
+        grounds: MuJoCo ground paths to compare against the reference (on the ground,
+            ``MjcfOptions.ground``: "law", "native").
         options: MuJoCo options besides the water model.
         duration: simulated seconds of every study (None: each study's own).
         convergence_links: link counts of the convergence study on gait 1 (empty: none).
@@ -68,11 +94,18 @@ class Job:
             gait 2 and the native water).
         videos: render a side-by-side video of each study (needs ``softsnake_mj.render``).
         save_trajectories: write every trajectory under ``trajectories/``.
+        refinement: on the ground, refine the law path's step and chain on
+            ``compare.crawl.REFINE_STUDY`` (when it runs; ``compare.crawl.refinement_study``).
+        video_fps: frames per second of the videos (None: 30 afloat, GROUND_VIDEO_FPS on the
+            ground, where the crawls move a fraction of a millimetre per frame and run for
+            five times the swimming videos' total).
     """
 
-    scenarios: Sequence[str] = STUDIES
+    scenarios: Sequence[str] | None = None
+    terrain: str = "water"
     law: str = "points"
     waters: Sequence[str] = MJ_WATERS
+    grounds: Sequence[str] = MJ_GROUNDS
     options: MjcfOptions = field(default_factory=MjcfOptions)
     duration: float | None = None
     convergence_links: Sequence[int] = DEFAULT_LINKS
@@ -83,20 +116,37 @@ class Job:
     calibration_evaluations: int = 16
     videos: bool = True
     save_trajectories: bool = True
+    refinement: bool = True
+    video_fps: float | None = None
 
     def __post_init__(self) -> None:
-        bad = [s for s in self.scenarios if s not in scenarios.SCENARIOS]
+        if self.terrain not in TERRAINS:
+            raise ValueError(f"Job.terrain must be one of {TERRAINS}, got {self.terrain!r}")
+        allowed = TERRAIN_STUDIES[self.terrain]
+        if self.scenarios is None:
+            self.scenarios = allowed
+        bad = [s for s in self.scenarios if s not in allowed]
         if bad or not self.scenarios:
             raise ValueError(
-                f"Job.scenarios must be a non-empty subset of {sorted(scenarios.SCENARIOS)}, "
-                f"got {list(self.scenarios)}"
+                f"Job.scenarios must be a non-empty subset of {sorted(allowed)} on the "
+                f"{self.terrain} (Job.terrain), got {list(self.scenarios)}"
             )
         if self.law not in WATER_MODELS:
             raise ValueError(f"Job.law must be one of {WATER_MODELS}, got {self.law!r}")
+        if self.terrain == "ground" and self.law not in ("points", "none"):
+            raise ValueError(
+                f"Job.law={self.law!r}: the ground studies run on dry land "
+                "(WaterParams(model='none')); leave Job.law at its default or 'none'"
+            )
         bad = [w for w in self.waters if w not in MJ_WATERS]
         if bad or not self.waters:
             raise ValueError(
                 f"Job.waters must be a non-empty subset of {MJ_WATERS}, got {self.waters}"
+            )
+        bad = [g for g in self.grounds if g not in MJ_GROUNDS]
+        if bad or not self.grounds:
+            raise ValueError(
+                f"Job.grounds must be a non-empty subset of {MJ_GROUNDS}, got {self.grounds}"
             )
         if self.calibration_evaluations < 0:
             raise ValueError(
@@ -121,24 +171,31 @@ def run_job(
     cv = CrossValidation()
     refs: dict[str, tuple[Scenario, Trajectory]] = {}
     written: dict[str, Path] = {}
+    ground = job.terrain == "ground"
     for name in job.scenarios:
         scenario = study(name, job.law, job.duration)
-        log(f"[{name}] reference model ({job.law} water) ...")
+        what = "dry land, on the ground" if ground else f"{job.law} water"
+        log(f"[{name}] reference model ({what}) ...")
         ref, wall = run_reference(scenario, progress)
         refs[name] = (scenario, ref)
         if job.save_trajectories:
             written[f"{name}-reference"] = ref.save(out / "trajectories" / f"{name}-reference.npz")
-        for water in job.waters:
-            log(f"[{name}] MuJoCo, {water} water ...")
-            options = dataclasses.replace(job.options, water=water)
+        for mode in job.grounds if ground else job.waters:
+            log(f"[{name}] MuJoCo, {mode} {'ground' if ground else 'water'} ...")
+            field_name = "ground" if ground else "water"
+            options = dataclasses.replace(job.options, **{field_name: mode})
             report = compare_backends(scenario, options, reference=ref, progress=progress)
             report.wall["reference"] = wall
             cv.reports.append(report)
             if job.save_trajectories:
-                path = out / "trajectories" / f"{name}-mujoco-{water}.npz"
-                written[f"{name}-mujoco-{water}"] = report.mujoco.save(path)
+                stem = f"{name}-mujoco-{'ground-' if ground else ''}{mode}"
+                written[stem] = report.mujoco.save(out / "trajectories" / f"{stem}.npz")
             tag = "PASS" if report.passed else "FAIL: " + ", ".join(report.failed)
+            if ground and report.verdict == "DEVIATION":
+                tag = "DEVIATION (documented): " + ", ".join(report.failed)
             log(f"[{name}] {report.mode}: {tag}")
+    if ground:
+        _ground_extras(job, cv, refs, progress, log)
     if job.convergence_links and "gait1" in refs:
         log("[convergence] gait 1 against links per module ...")
         scenario, ref = refs["gait1"]
@@ -168,7 +225,8 @@ def run_job(
             progress=progress,
         )
     if job.videos:
-        cv.videos = render_videos(cv, out, progress, log)
+        fps = job.video_fps or (GROUND_VIDEO_FPS if ground else None)
+        cv.videos = render_videos(cv, out, progress, log, fps)
         written.update({f"video {k}": out / v for k, v in cv.videos.items()})
     log("[report] writing ...")
     html = page.render(cv)
@@ -176,10 +234,33 @@ def run_job(
     return cv, written
 
 
+def _ground_extras(
+    job: Job,
+    cv: CrossValidation,
+    refs: dict[str, tuple[Scenario, Trajectory]],
+    progress: bool,
+    log: Callable[[str], None],
+) -> None:
+    """The ground job's refinement of the law path (and the note on what it leaves out)."""
+    if job.convergence_links or job.calibration_evaluations:
+        cv.notes.append(GROUND_SWIM_ONLY.format(study=REFINE_STUDY))
+        log(f"[note] {cv.notes[-1]}")
+    if job.refinement and REFINE_STUDY in refs and "law" in job.grounds:
+        log(f"[refinement] law path on {REFINE_STUDY}: smaller steps, more links ...")
+        scenario, ref = refs[REFINE_STUDY]
+        cv.refinement = refinement_study(scenario, ref, job.options)
+        log(f"[refinement] {cv.refinement.verdict()}")
+
+
 def render_videos(
-    cv: CrossValidation, out: Path, progress: bool, log: Callable[[str], None]
+    cv: CrossValidation,
+    out: Path,
+    progress: bool,
+    log: Callable[[str], None],
+    fps: float | None = None,
 ) -> dict[str, str]:
-    """One side-by-side video (reference | MuJoCo) per study, first water model; file names
+    """One side-by-side video (reference | MuJoCo) per study, first water model (or ground
+    path), at ``fps`` frames per second (None: ``render_video``'s default); file names
     relative to ``out``."""
     from softsnake_mj.render import render_video
 
@@ -191,6 +272,7 @@ def render_videos(
         done.add(r.scenario.name)
         rel = f"videos/{r.scenario.name}.mp4"
         log(f"[video] {rel} ({math.ceil(r.reference.t[-1])} s of simulation) ...")
-        render_video((r.reference, r.mujoco), out / rel, progress=progress)
+        extra = {} if fps is None else {"fps": fps}
+        render_video((r.reference, r.mujoco), out / rel, progress=progress, **extra)
         videos[r.scenario.name] = rel
     return videos

@@ -14,7 +14,11 @@ COLOURS = {"reference": "#1f4e99", "mujoco": "#d2691e"}
 
 
 def _label(traj: Trajectory) -> str:
-    water = traj.metadata.get("solver", {}).get("water")
+    solver = traj.metadata.get("solver", {})
+    if "ground" in traj.metadata.get("scenario", {}) and solver.get("water") == "none":
+        ground = solver.get("ground")  # dry land: the ground path is the MuJoCo mode
+        return f"mujoco (ground {ground})" if traj.backend == "mujoco" and ground else traj.backend
+    water = solver.get("water")
     return f"mujoco ({water})" if traj.backend == "mujoco" and water else traj.backend
 
 
@@ -102,6 +106,68 @@ def water_force(ref: Trajectory, mj: Trajectory, weight: float) -> Figure:
     axes[1].legend(fontsize=7)
     for ax in axes:
         ax.grid(alpha=0.3)
+    return fig
+
+
+def ground_force(ref: Trajectory, mj: Trajectory, weight: float) -> Figure:
+    """Total normal ground force and |friction| against time, and the contacts carrying load
+    (the contact slices or spheres with a normal force > 0)."""
+    fig = Figure(figsize=(7.5, 5.2))
+    axes = fig.subplots(2, 1, sharex=True)
+    for traj in (ref, mj):
+        c = COLOURS[traj.backend]
+        f = traj.ground_force
+        axes[0].plot(traj.t, f[:, 2], color=c, lw=1.2, label=f"N, {_label(traj)}")
+        axes[0].plot(
+            traj.t,
+            np.hypot(f[:, 0], f[:, 1]),
+            color=c,
+            lw=0.8,
+            ls=":",
+            label=f"|friction|, {_label(traj)}",
+        )
+        if traj.contact_normal is not None:
+            loaded = (traj.contact_normal > 0).sum(axis=1)
+            share = loaded / traj.contact_normal.shape[1]
+            axes[1].plot(traj.t, 100 * share, color=c, lw=1, label=_label(traj))
+    axes[0].axhline(weight, color="k", lw=0.8, ls="--", label=f"weight {weight:.3f} N")
+    top = max(ref.ground_force[:, 2].max(), mj.ground_force[:, 2].max())
+    if top > 4 * weight:  # an impact: show the support, not only the peak
+        axes[0].set_ylim(-0.1 * weight, 4 * weight)
+        axes[0].set_title(f"peak N {top:.1f} N clipped", fontsize=8)
+    axes[0].set_ylabel("ground force [N]")
+    axes[1].set_ylabel("contacts loaded [%]")
+    axes[1].set_xlabel("t [s]")
+    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def contact_map(ref: Trajectory, mj: Trajectory, index: int = -1) -> Figure:
+    """The contacts seen from above at one sample, coloured by their normal force per unit of
+    the weight's even share (1: the body resting straight), a panel per backend; coordinates
+    relative to the centre of mass [mm]."""
+    fig = Figure(figsize=(11, 3.0))
+    axes = fig.subplots(1, 2)
+    for ax, traj in zip(axes, (ref, mj), strict=True):
+        if traj.contact_point is None or traj.contact_normal is None:
+            ax.set_axis_off()
+            continue
+        pts = 1e3 * (traj.contact_point[index] - traj.com[index])
+        n = traj.contact_normal[index]
+        share = max(float(n.sum()), 1e-12) / n.size
+        art = ax.scatter(pts[:, 0], pts[:, 1], c=n / share, s=8, cmap="viridis", vmin=0, vmax=2)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("y [mm]")
+        ax.set_title(
+            f"{_label(traj)}: {int((n > 0).sum())}/{n.size} loaded, t = {traj.t[index]:.1f} s",
+            fontsize=8,
+        )
+        fig.colorbar(art, ax=ax, label="N / even share")
+    fig.tight_layout()
     return fig
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -14,6 +15,7 @@ from custom_model.trajectory import Trajectory
 from softsnake_mj.options import MjcfOptions
 
 from . import backends
+from .crawl import RANKED as CRAWL_RANKED
 from .deviations import Deviation, deviation_of
 from .metrics import Metric, all_metrics, ranking_metric, skipped_metrics, speed_metric_name
 
@@ -46,16 +48,29 @@ class Report:
         return self.scenario.water.model
 
     @property
+    def ground_mode(self) -> str | None:
+        """How MuJoCo executed the scenario's ground ("law" or "native"), None without one."""
+        if self.scenario.ground is None:
+            return None
+        return self.options.ground or "law"
+
+    @property
     def mode(self) -> str:
         """The MuJoCo water mode with the law when it is not the paper's, e.g. ``points`` or
-        ``volume/native`` (the points law keeps the labels of earlier reports)."""
+        ``volume/native`` (the points law keeps the labels of earlier reports); on the ground
+        ``ground/law`` or ``ground/native`` (dry land), after the water's mode with ``+``
+        where there is water too."""
         water = self.options.water
-        return water if self.law == "points" else f"{self.law}/{water}"
+        mode = water if self.law == "points" else f"{self.law}/{water}"
+        if self.ground_mode is None:
+            return mode
+        ground = f"ground/{self.ground_mode}"
+        return ground if self.law == "none" else f"{mode}+{ground}"
 
     @property
     def label(self) -> str:
         """Short name: scenario, law (unless "points") and MuJoCo water mode, e.g.
-        ``gait1/points`` or ``gait1/volume/native``."""
+        ``gait1/points``, ``gait1/volume/native`` or ``crawl_gait1/ground/law``."""
         return f"{self.scenario.name}/{self.mode}"
 
     @property
@@ -109,6 +124,8 @@ class Report:
             d["mujoco_scenario"] = self.mj_scenario.describe()
         if self.law != "points":
             d["law"] = self.law
+        if self.ground_mode is not None:
+            d["ground"] = self.ground_mode
         if self.skipped:
             d["skipped"] = self.skipped
         return d
@@ -154,7 +171,10 @@ def compare_backends(
     if target.duration != scenario.duration or target.output_rate != scenario.output_rate:
         raise ValueError("mj_scenario must keep the scenario's duration and output rate")
     mujoco, wall["mujoco"] = run_mujoco(target, options, progress)
-    metrics = all_metrics(scenario, reference, mujoco)
+    ground = (options.ground or "law") if scenario.ground is not None else None
+    if ground is not None:  # how the ground acted, beside the solver's water mode
+        mujoco.metadata.setdefault("solver", {}).setdefault("ground", ground)
+    metrics = all_metrics(scenario, reference, mujoco, ground)
     return Report(
         scenario,
         options,
@@ -177,6 +197,8 @@ class CrossValidation:
         calibration: the native-coefficient fit of ``compare.calibration`` (or None).
         videos: file names of rendered videos, relative to the report folder.
         notes: what the run left out and why (e.g. the native calibration under "volume").
+        refinement: the crawl's step and chain refinement of ``compare.crawl_refinement``
+            (or None).
     """
 
     reports: list[Report] = field(default_factory=list)
@@ -184,23 +206,64 @@ class CrossValidation:
     calibration: Any = None
     videos: dict[str, str] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    refinement: Any = None
 
     @property
     def ranking(self) -> dict[str, Metric]:
-        """Per water mode (``Report.mode``), whether gait 1 vs gait 2 is ranked alike."""
+        """Per water mode (``Report.mode``), whether gait 1 vs gait 2 is ranked alike (on the
+        ground: crawl_gait1 vs crawl_gait2, unless either is a documented deviation of the
+        mode, which then cannot rank them)."""
         out = {}
         for mode in dict.fromkeys(r.mode for r in self.reports):
-            speeds = {}
-            for r in self.reports:
-                if r.mode == mode and r.scenario.name in ("gait1", "gait2"):
+            for pair in (("gait1", "gait2"), CRAWL_RANKED):
+                speeds = {}
+                for r in self.reports:
+                    if r.mode != mode or r.scenario.name not in pair:
+                        continue
+                    if r.verdict == "DEVIATION":
+                        break
                     try:
                         m = r.metric(speed_metric_name(r.scenario))
                     except KeyError:
                         continue
                     speeds[r.scenario.name] = {"reference": m.reference, "mujoco": m.mujoco}
-            if len(speeds) == 2:
-                out[mode] = ranking_metric(speeds)
+                else:
+                    if len(speeds) == 2:
+                        out[mode] = ranking_metric(
+                            {"gait1": speeds[pair[0]], "gait2": speeds[pair[1]]}
+                        )
         return out
+
+    def crawl_speeds(self) -> list[dict[str, Any]]:
+        """Per crawl wave (``compare.crawl``), its speeds [m/s] on the reference and on each
+        MuJoCo ground path, for the law's anisotropic friction and the isotropic one side by
+        side (empty without crawl reports that measured a speed)."""
+        from .crawl import ISO_SUFFIX, PREFIX, WAVES
+
+        rows = []
+        for wave in WAVES:
+            row: dict[str, Any] = {"wave": wave}
+            for friction, name in (
+                ("anisotropic", f"{PREFIX}{wave}"),
+                ("isotropic", f"{PREFIX}{wave}{ISO_SUFFIX}"),
+            ):
+                for r in self.reports:
+                    if r.scenario.name != name or r.ground_mode is None:
+                        continue
+                    try:
+                        m = r.metric("speed_error")
+                    except KeyError:
+                        continue
+                    row.setdefault(friction, {"reference": m.reference})[r.ground_mode] = m.mujoco
+                    row.setdefault("heading", {}).setdefault(friction, {})
+                    heading = row["heading"][friction]
+                    period = r.scenario.gait.period
+                    heading["reference"] = math.degrees(r.reference.swimming_heading(period))
+                    heading[r.ground_mode] = math.degrees(r.mujoco.swimming_heading(period))
+                    row["body_length"] = r.scenario.params.n_modules * r.scenario.params.rest_length
+            if "anisotropic" in row or "isotropic" in row:
+                rows.append(row)
+        return rows
 
     @property
     def passed(self) -> bool:
@@ -225,6 +288,10 @@ class CrossValidation:
         }
         if self.notes:
             d["notes"] = self.notes
+        if self.refinement is not None:
+            d["refinement"] = self.refinement.to_dict()
+        if self.crawl_speeds():
+            d["crawl_speeds"] = self.crawl_speeds()
         return d
 
     def verdict_lines(self) -> list[str]:

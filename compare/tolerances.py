@@ -211,3 +211,90 @@ ENVELOPE_TARGETS: dict[str, dict[str, Tolerance]] = {
 # (0.01 L / period = 0.72 mm/s at omega 1): a fifth of what the paper's gait 1 swims (0.051 L per
 # period); below it, MuJoCo must not swim more than 5 % (10 %) of the floor either.
 ENVELOPE_SPEED_FLOOR = 0.01
+
+
+# -- the crawling studies (``compare.crawl``, SPEC 4d) -------------------------------------------
+# The ground's forces, on both MuJoCo paths (``MjcfOptions.ground``): the normal force carries the
+# weight on both by construction, so these hold both to the law.
+GROUND_TOLERANCES: dict[str, Tolerance] = {
+    "ground_fz_rms": Tolerance(
+        0.0,
+        0.10,
+        "RMS difference of the total normal ground force / W over time: 10 % of the weight, "
+        "water_fz_rms's room for an impact resolved by different steps (a 3 cm drop lands at "
+        "0.77 m/s on k_g = 2e4 N/m per metre: the force peaks near 13 W for ~20 ms, one or two "
+        "30 Hz samples), while the support of a body at rest or crawling (the weight plus its "
+        "vertical accelerations, a few per cent of g) must agree.",
+    ),
+    "ground_fxy_rms": Tolerance(
+        0.0,
+        0.02,
+        "RMS difference of the total friction force / W: the friction on the whole body is its "
+        "mass times the CoM's horizontal acceleration, ~1e-3 W for crawls of mm/s swinging at "
+        "0.5-2 rad/s; 2 % W, water_fxy_rms's bound, catches friction that one backend applies "
+        "unbalanced (a lunge, a slip), not the sampling of the start.",
+    ),
+    "ground_support": Tolerance(
+        0.0,
+        0.005,
+        "Largest |mean normal ground force / W - 1| of the two backends at rest (the drop's "
+        "last second) or over the last gait period (a periodic vertical motion has no mean "
+        "acceleration): static balance demands 0; 0.5 %, equilibrium_force's bound.",
+    ),
+}
+
+# Per MuJoCo ground path, the verdict's targets on the crawls' speed and paths: the values of
+# ENVELOPE_TARGETS, never tuned to the crawls. "law" (the ground law at every step) differs from the
+# reference only by discretisation (the chain's contact lines, the step); "native" (MuJoCo's soft
+# contacts of spheres on the tubes) lumps the contact on four points per link and has one
+# isotropic friction coefficient, so it is judged only where the law's friction is isotropic
+# (``compare.deviations``: the anisotropic crawls are its documented deviation).
+CRAWL_TARGETS: dict[str, dict[str, Tolerance]] = {
+    "law": {
+        "speed_error": Tolerance(
+            0.0,
+            0.05,
+            "|v_mujoco - v_reference| / max(v_reference, floor) over the last two periods: 5 %, "
+            "the envelope's. The paper's gaits crawl at speeds a factor 8 apart (gait 1 ~0.44, "
+            "gait 2 ~3.6 mm/s) and the extension wave between them (~1.3 mm/s): 5 % keeps every "
+            "ranking of the studies and tells a friction off by 10 % (the crawl's thrust is a "
+            "difference of friction forces: it moves the speed by more).",
+        ),
+        "head_rms": Tolerance(
+            0.0,
+            0.03,
+            "RMS head distance / L: 0.03 L = 13.5 mm, the envelope's, an eighth of what gait 2 "
+            "crawls in three periods (~0.3 L): a crawl that agrees in direction and amount. "
+            "Gait 1 crawls only ~0.04 L; its amount is judged by speed_error.",
+        ),
+        "com_rms": Tolerance(
+            0.0,
+            0.03,
+            "RMS centre-of-mass distance / L: 0.03 L, as head_rms; the CoM carries no bending "
+            "swing, so it is the cleaner measure of the crawl and the fall.",
+        ),
+    },
+    "native": {
+        "speed_error": Tolerance(
+            0.0,
+            0.10,
+            "Speed error as for the law path, 10 %: native lumps the tube contact on four "
+            "spheres per link, each a soft contact of MuJoCo's (its friction cone solved, not "
+            "regularised at the slip speed).",
+        ),
+        "head_rms": Tolerance(
+            0.0, 0.05, "RMS head distance / L: 0.05 L, the envelope's native room."
+        ),
+        "com_rms": Tolerance(0.0, 0.05, "RMS CoM distance / L: 0.05 L, as head_rms."),
+    },
+}
+
+# The crawl speed error's normaliser for crawls that barely move: a ratio of speeds is
+# ill-conditioned where the thrust is a small residual of friction forces that nearly cancel
+# over a period (a serpentine wave on isotropic friction). The error is taken relative to
+# max(v_reference, floor), floor = CRAWL_SPEED_FLOOR body lengths per gait period (0.005 L per
+# period = 2.25 mm per period, 0.18 mm/s at omega 0.5): half of what the slowest of the paper's
+# gaits crawls on the law's friction (gait 1, ~0.012 L per period), so every anisotropic paper
+# crawl is judged against its own speed; below it, MuJoCo may differ by 5 % (10 %) of the floor,
+# 0.11 mm (0.22 mm) of CoM travel per period.
+CRAWL_SPEED_FLOOR = 0.005

@@ -10,12 +10,13 @@ from dataclasses import dataclass
 from compare import backends
 from compare.backends import BACKEND_NAMES
 from custom_model import scenarios
-from custom_model.params import WATER_MODELS, WaterParams
+from custom_model.params import WATER_MODELS, GroundParams, WaterParams
 from softsnake_mj.options import MjcfOptions
 
 from .grid import GaitPoint, num
 
 N_PERIODS = 2  # the speed window of SPEC section 6, in gait periods
+TERRAINS = ("water", "ground")  # compare.paper.TERRAINS: afloat, or crawling on dry land
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,14 @@ class SweepConfig:
         law: the water law of every gait on the backend (``WaterParams.model``: "points", the
             paper's, or "volume", SPEC 4b); part of a row's identity except under "points"
             (the paper's law, the rows' keys without it).
+        terrain: "water" (every gait starts afloat, ``scenarios.gait_scenario``) or "ground"
+            (it starts at rest on dry land and crawls, ``scenarios.crawl``; the law is then
+            "none"); part of a row's identity on the ground.
+        ground: the ground's parameters on the ground (None: ``GroundParams()``); part of a
+            row's identity where they are not the defaults. Only with ``terrain="ground"``.
+
+    On the ground the MuJoCo options default to ``MjcfOptions(ground="law")`` (the ground law
+    at every step, batched as the water's), and options without a ground path get "law".
     """
 
     backend: str = "mujoco"
@@ -41,8 +50,20 @@ class SweepConfig:
     mj_options: MjcfOptions | None = None
     output_rate: float = 30.0
     law: str = "points"
+    terrain: str = "water"
+    ground: GroundParams | None = None
 
     def __post_init__(self) -> None:
+        if self.terrain not in TERRAINS:
+            raise ValueError(f"terrain must be one of {TERRAINS}, got {self.terrain!r}")
+        if self.ground is not None and self.terrain != "ground":
+            raise ValueError("ground (GroundParams) needs terrain='ground'")
+        if self.terrain == "ground":
+            if self.law not in ("points", "none"):
+                raise ValueError(
+                    f"law {self.law!r}: terrain='ground' crawls on dry land (law 'none')"
+                )
+            object.__setattr__(self, "law", "none")
         if self.law not in WATER_MODELS:
             raise ValueError(f"law must be one of {WATER_MODELS}, got {self.law!r}")
         if self.backend not in BACKEND_NAMES:
@@ -55,9 +76,31 @@ class SweepConfig:
             raise ValueError(f"output_rate must be in (0, 1e4] Hz, got {self.output_rate!r}")
         takes_options = backends.get(self.backend).takes_options
         if takes_options and self.mj_options is None:
-            object.__setattr__(self, "mj_options", MjcfOptions(water="native"))
+            default = MjcfOptions(ground="law") if self.crawling else MjcfOptions(water="native")
+            object.__setattr__(self, "mj_options", default)
         if not takes_options:
             object.__setattr__(self, "mj_options", None)
+        if self.crawling and self.mj_options is not None:
+            if self.mj_options.water == "native":
+                raise ValueError(
+                    "mj_options: MjcfOptions(water='native') approximates a water law, but "
+                    "terrain='ground' is dry land; choose the ground path with "
+                    "MjcfOptions(ground='law' or 'native')"
+                )
+            if self.mj_options.ground is None:
+                object.__setattr__(
+                    self, "mj_options", dataclasses.replace(self.mj_options, ground="law")
+                )
+
+    @property
+    def crawling(self) -> bool:
+        """Whether the gaits crawl on the ground (``terrain="ground"``)."""
+        return self.terrain == "ground"
+
+    @property
+    def ground_params(self) -> GroundParams | None:
+        """The ground every gait crawls on (None afloat)."""
+        return (self.ground or GroundParams()) if self.crawling else None
 
     @property
     def batched(self) -> bool:
@@ -83,8 +126,13 @@ class SweepConfig:
 
     def options_text(self) -> str:
         """The backend options and the law as stable text (part of every row and its key;
-        the law only when it is not "points", the text of rows written before it existed)."""
-        law = {} if self.law == "points" else {"law": self.law}
+        the law only when it is not "points", the terrain and the ground only on the ground:
+        the text of folders of the paper's water keeps its form)."""
+        law: dict = {} if self.law == "points" else {"law": self.law}
+        if self.crawling:
+            law["terrain"] = "ground"
+            if self.ground_params != GroundParams():
+                law["ground_params"] = dataclasses.asdict(self.ground_params)
         if self.mj_options is None:
             prefix = "".join(f"{k}={v}," for k, v in law.items())
             return f"{prefix}output_rate={num(self.output_rate)}"
@@ -93,10 +141,12 @@ class SweepConfig:
         return json.dumps(opts, sort_keys=True, separators=(",", ":"), default=repr)
 
     def scenario(self, point: GaitPoint) -> scenarios.Scenario:
-        sc = scenarios.gait_scenario(
-            point.label or "sweep",
-            point.gait(),
-            water=WaterParams(model=self.law),
-            duration=self.duration_for(point),
-        )
+        """The scenario of ``point``: afloat from the floating equilibrium, or on the ground
+        from rest there."""
+        water = WaterParams(model=self.law)
+        name, duration = point.label or "sweep", self.duration_for(point)
+        if self.crawling:
+            sc = scenarios.crawl(point.gait(), None, self.ground_params, water, duration, name)
+        else:
+            sc = scenarios.gait_scenario(name, point.gait(), water=water, duration=duration)
         return dataclasses.replace(sc, output_rate=self.output_rate)

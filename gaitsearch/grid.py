@@ -1,9 +1,11 @@
 """The gait grid: serpentine waves (:class:`GaitPoint`), their checks and the grid syntax.
 
-One gait is the wave ``P_jk(t) = offset + amplitude sin(omega t + (k-1) pi + (j-1) delta)`` of
-SPEC section 5 (delta [rad], omega [rad/s], amplitude and offset [bar]). A grid is every
-combination of value lists written ``START:STOP:COUNT``, ``a,b,c`` or one value, each number an
-arithmetic expression of literals and ``pi`` (:func:`parse_values`).
+One gait is the wave ``P_jk(t) = offset + amplitude sin(omega t + (k-1) phi + (j-1) delta)``
+of SPEC section 5 (delta [rad], omega [rad/s], amplitude and offset [bar], phi the
+``actuator_phase`` [rad]: pi, the paper's, bends each module; 0 stretches it, an extension wave;
+between them the module bends and stretches at once, the concertina-like waves of a crawl). A
+grid is every combination of value lists written ``START:STOP:COUNT``, ``a,b,c`` or one value,
+each number an arithmetic expression of literals and ``pi`` (:func:`parse_values`).
 """
 
 from __future__ import annotations
@@ -19,14 +21,22 @@ import numpy as np
 
 from custom_model import GAIT1, GAIT2, Gait, SnakeParams
 
-GRID_FIELDS = ("delta", "omega", "amplitude", "offset")
+GRID_FIELDS = ("delta", "omega", "amplitude", "offset", "actuator_phase")
 KEY_DIGITS = 10  # significant digits of the float parameters in a row key
-GRID_DEFAULTS = {"delta": "0:pi:17", "omega": "0.5", "amplitude": "1.5", "offset": "1.5"}
+BENDING = math.pi  # the paper's actuator phase (Gait's default): rows keep their keys there
+GRID_DEFAULTS = {
+    "delta": "0:pi:17",
+    "omega": "0.5",
+    "amplitude": "1.5",
+    "offset": "1.5",
+    "actuator_phase": "pi",
+}
 GRID_RANGES = {  # the Gait field checks; pressures are checked against max_pressure separately
     "delta": (-100.0, 100.0),
     "omega": (0.0, 1e4),
     "amplitude": (0.0, 100.0),
     "offset": (0.0, 100.0),
+    "actuator_phase": (-100.0, 100.0),
 }
 
 
@@ -104,15 +114,24 @@ def parse_values(text: str, name: str = "value") -> list[float]:
 # -- the gaits -----------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class GaitPoint:
-    """One serpentine wave: delta [rad], omega [rad/s], amplitude and offset [bar]."""
+    """One wave: delta [rad], omega [rad/s], amplitude and offset [bar], actuator_phase [rad]
+    (pi: serpentine, each module bends; 0: an extension wave)."""
 
     delta: float
     omega: float
     amplitude: float = 1.5
     offset: float = 1.5
+    actuator_phase: float = BENDING
 
     def gait(self) -> Gait:
-        return Gait(self.amplitude, self.offset, self.omega, self.delta, name=self.label or "wave")
+        return Gait(
+            self.amplitude,
+            self.offset,
+            self.omega,
+            self.delta,
+            name=self.label or "wave",
+            actuator_phase=self.actuator_phase,
+        )
 
     @property
     def period(self) -> float:
@@ -122,17 +141,19 @@ class GaitPoint:
     def label(self) -> str:
         """ "gait1" or "gait2" for the paper's two gaits, else ""."""
         for gait in (GAIT1, GAIT2):
-            ref = (gait.delta, gait.omega, gait.amplitude, gait.offset)
+            ref = (gait.delta, gait.omega, gait.amplitude, gait.offset, gait.actuator_phase)
             pairs = zip(self, ref, strict=True)
             if all(math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12) for a, b in pairs):
                 return gait.name
         return ""
 
     def __iter__(self) -> Iterator[float]:
-        return iter((self.delta, self.omega, self.amplitude, self.offset))
+        return iter((self.delta, self.omega, self.amplitude, self.offset, self.actuator_phase))
 
 
-PAPER_POINTS = tuple(GaitPoint(g.delta, g.omega, g.amplitude, g.offset) for g in (GAIT1, GAIT2))
+PAPER_POINTS = tuple(
+    GaitPoint(g.delta, g.omega, g.amplitude, g.offset, g.actuator_phase) for g in (GAIT1, GAIT2)
+)
 
 
 def check_point(point: GaitPoint, max_pressure: float) -> None:
@@ -158,10 +179,12 @@ def make_grid(
     offset: Sequence[float] = (1.5,),
     max_pressure: float = SnakeParams().max_pressure,
     paper_gaits: bool = True,
+    actuator_phase: Sequence[float] = (BENDING,),
 ) -> list[GaitPoint]:
     """Every combination of the values (and the paper's gaits 1 and 2 when ``paper_gaits``),
     each checked by :func:`check_point`; duplicates dropped."""
-    points = [GaitPoint(*p) for p in itertools.product(delta, omega, amplitude, offset)]
+    values = itertools.product(delta, omega, amplitude, offset, actuator_phase)
+    points = [GaitPoint(*p) for p in values]
     if paper_gaits:
         points += PAPER_POINTS
     if not points:

@@ -1,5 +1,6 @@
-"""Search for the fastest serpentine wave with CMA-ES (the ``cma`` package) within the physical
-bounds, then re-simulate the best gaits on the reference backend.
+"""Search for the fastest wave (swimming, or crawling on the ground: ``SweepConfig.terrain``) with
+CMA-ES (the ``cma`` package) within the physical bounds, then re-simulate the best gaits on the
+reference backend.
 
 The optimiser works on the unit cube: each varied parameter x = lo + u (hi - lo), u in [0, 1]
 (``cma`` keeps u inside its box bounds). When both amplitude and offset vary, the amplitude's
@@ -34,7 +35,9 @@ from .grid import GRID_FIELDS, GaitPoint, check_point, eval_number
 from .rows import SweepRow
 from .sweep import run_sweep
 
-PAPER_GAIT1 = GaitPoint(GAIT1.delta, GAIT1.omega, GAIT1.amplitude, GAIT1.offset)
+PAPER_GAIT1 = GaitPoint(
+    GAIT1.delta, GAIT1.omega, GAIT1.amplitude, GAIT1.offset, GAIT1.actuator_phase
+)
 SIGMA0 = 0.25  # initial CMA-ES step on the unit cube
 AGREE = 0.5  # a gait "only the approximation likes": reference speed < AGREE x its own
 
@@ -42,12 +45,15 @@ AGREE = 0.5  # a gait "only the approximation likes": reference speed < AGREE x 
 def default_bounds(max_pressure: float = SnakeParams().max_pressure) -> dict[str, tuple]:
     """Physical bounds: delta over the forward-travelling waves [0, pi] rad; omega 0.25 to
     2 rad/s (half to four times the paper's 0.5; a pneumatic actuator's bandwidth is a few
-    rad/s at most, **chosen**); pressures within [0, max_pressure] bar."""
+    rad/s at most, **chosen**); pressures within [0, max_pressure] bar; the actuator phase
+    over [0, pi] rad, from the extension wave (0) to the paper's bending (pi), the
+    concertina-like mixes between (a phase 2 pi - phi is phi's mirror image: the same speed)."""
     return {
         "delta": (0.0, math.pi),
         "omega": (0.25, 2.0),
         "amplitude": (0.0, max_pressure / 2),
         "offset": (0.0, max_pressure),
+        "actuator_phase": (0.0, math.pi),
     }
 
 
@@ -73,6 +79,7 @@ class SearchSpace:
         limits["amplitude"] = (0.0, self.max_pressure / 2)
         limits["delta"] = (-100.0, 100.0)
         limits["omega"] = (1e-3, 1e4)
+        limits["actuator_phase"] = (-100.0, 100.0)
         for name in self.vary:
             lo, hi = self.bounds[name]
             a, b = limits[name]
@@ -309,6 +316,7 @@ def summarise(
     return {
         "backend": config.backend,
         "options": config.options_text(),
+        "terrain": config.terrain,
         "vary": list(space.vary),
         "bounds": {k: list(space.bounds[k]) for k in space.vary},
         "fixed": {k: getattr(space.fixed, k) for k in GRID_FIELDS if k not in space.vary},
@@ -344,7 +352,8 @@ def history_figure(result: OptimizeResult):
         ax.axhline(v * 1e3, ls="--", lw=0.9, color="C3" if backend == "reference" else "C2",
                    label=f"{name} ({backend})")  # fmt: skip
     ax.set_xlabel("evaluation")
-    ax.set_ylabel("swimming speed [mm/s]")
+    what = "crawling" if result.summary.get("terrain") == "ground" else "swimming"
+    ax.set_ylabel(f"{what} speed [mm/s]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     return fig
@@ -355,7 +364,8 @@ def build_report(result: OptimizeResult) -> str:
     backend = s["backend"]
     name = s["baseline"]["label"] or "baseline"
     header = [*GRID_FIELDS, f"{backend} [mm/s]", f"x {name} ({backend})"]
-    has_ref = any("speed_reference" in b for b in result.best)
+    # The recheck's columns (a search on the reference has nothing to recheck it on).
+    has_ref = backend != "reference" and any("speed_reference" in b for b in result.best)
     if has_ref:
         header += ["reference [mm/s]", f"x {name} (reference)", "approximation only"]
     rows = []

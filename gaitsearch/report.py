@@ -1,5 +1,6 @@
 """The sweep's ``index.html``: speed against delta at the paper's omega (gaits 1 and 2 marked),
-delta x omega heat maps and the best gaits found, for every backend recorded in the folder."""
+delta x omega heat maps (of the bending waves, the paper's actuator phase) and the best gaits
+found, for every backend and terrain recorded in the folder."""
 
 from __future__ import annotations
 
@@ -19,19 +20,26 @@ from custom_model.atomic_io import write_atomic
 from .rows import SweepRow
 from .store import read_rows
 
-PAPER = {"omega": GAIT1.omega, "amplitude": GAIT1.amplitude, "offset": GAIT1.offset}
+PAPER = {
+    "omega": GAIT1.omega,
+    "amplitude": GAIT1.amplitude,
+    "offset": GAIT1.offset,
+    "actuator_phase": GAIT1.actuator_phase,
+}
 N_BEST = 10
 
 
 def series_name(row: SweepRow) -> str:
     """Short label of a row's backend and options ("reference", "mujoco native", ...)."""
     if row.backend == "reference":
-        return "reference"
+        return "reference on the ground" if "terrain=ground" in row.options else "reference"
     try:
-        water = json.loads(row.options).get("water", "?")
+        options = json.loads(row.options)
     except (json.JSONDecodeError, AttributeError):
-        water = "?"
-    return f"mujoco {water}"
+        options = {}
+    if options.get("terrain") == "ground":
+        return f"mujoco ground {options.get('ground', '?')}"
+    return f"mujoco {options.get('water', '?')}"
 
 
 def group(rows: list[SweepRow]) -> dict[tuple[str, str], list[SweepRow]]:
@@ -114,6 +122,7 @@ def heatmap_figure(rows: list[SweepRow]):
     sel = [
         r for r in rows if _close(r.amplitude, PAPER["amplitude"])
         and _close(r.offset, PAPER["offset"])
+        and _close(r.actuator_phase, PAPER["actuator_phase"])
     ]  # fmt: skip
     # The grid's cells: deltas run at two omegas or more (a finer delta sweep at one omega, or
     # the paper's gait 2 added to a coarse grid, would leave empty stripes), and the omegas
@@ -152,6 +161,7 @@ BEST_HEADER = (
     "omega [rad/s]",
     "amplitude [bar]",
     "offset [bar]",
+    "actuator phase [rad]",
     "speed [mm/s]",
     "x gait 1",
     "heading [deg]",
@@ -170,8 +180,8 @@ def best_rows(rows: list[SweepRow], n: int = N_BEST) -> list[list[Any]]:
             ratio = r.speed / g1.speed if g1 and g1.speed > 0 else ""
             name = series_name(r) + (f" ({r.label})" if r.label else "")
             out.append(
-                [name, r.delta, r.omega, r.amplitude, r.offset, r.speed * 1e3,
-                 ratio, r.heading, r.heading_drift, r.water_force_xy]
+                [name, r.delta, r.omega, r.amplitude, r.offset, r.actuator_phase,
+                 r.speed * 1e3, ratio, r.heading, r.heading_drift, r.water_force_xy]
             )  # fmt: skip
     return out
 
@@ -184,10 +194,11 @@ def build_report(rows: list[SweepRow], title: str = "softsnake gait sweep") -> s
     for r in rows:
         counts[series_name(r)] = counts.get(series_name(r), 0) + 1
     sections = [
-        "<p>Swimming speed: xy distance of the centre of mass over the last two full gait "
-        "periods divided by their duration (SPEC section 6). Heading: direction of that "
-        "displacement from world +x (the snake's initial axis); drift: turn of the swimming "
-        "direction per period; |F_xy|: mean horizontal water force over the same window. "
+        "<p>Swimming (or, on the ground, crawling) speed: xy distance of the centre of mass "
+        "over the last two full gait periods divided by their duration (SPEC section 6). "
+        "Heading: direction of that displacement from world +x (the snake's initial axis); "
+        "drift: turn of the swimming direction per period; |F_xy|: mean horizontal water "
+        "force over the same window (0 on dry land). "
         f"{len(rows)} gaits recorded: "
         + ", ".join(f"{html.esc(k)} {v}" for k, v in sorted(counts.items()))
         + f"; {len(failed)} failed.</p>"
@@ -213,7 +224,7 @@ def build_report(rows: list[SweepRow], title: str = "softsnake gait sweep") -> s
         sections.append("<h2>Failed gaits</h2>")
         sections.append(
             html.table(
-                ("backend", "delta", "omega", "amplitude", "offset", "error"),
+                ("backend", "delta", "omega", "amplitude", "offset", "actuator phase", "error"),
                 [
                     [
                         series_name(r),
@@ -221,6 +232,7 @@ def build_report(rows: list[SweepRow], title: str = "softsnake gait sweep") -> s
                         r.omega,
                         r.amplitude,
                         r.offset,
+                        r.actuator_phase,
                         r.error,
                     ]
                     for r in failed

@@ -1,9 +1,12 @@
 """One gait's row of a results folder: :class:`SweepRow`, its key and its file order.
 
 Columns (``COLUMNS``, the field order, also the order of ``results.csv`` and of every JSON row):
-delta [rad], omega [rad/s], amplitude and offset [bar], duration and period [s], then the
-:class:`~gaitsearch.measures.Measures` (speed [m/s], speed_bl [body lengths/s], heading [deg],
-heading_drift [deg per period], water forces [N]), empty for a failed run, and the error text.
+delta [rad], omega [rad/s], amplitude and offset [bar], actuator_phase [rad], duration and
+period [s], then the :class:`~gaitsearch.measures.Measures` (speed [m/s], speed_bl [body
+lengths/s], heading [deg], heading_drift [deg per period], water forces [N]), empty for a failed
+run, and the error text. A row of a results folder written without the actuator_phase column
+reads as the paper's bending wave (pi), and the key of a bending wave has no actuator phase in
+it, so such folders still resume.
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .config import SweepConfig
-from .grid import GRID_FIELDS, GaitPoint, num
+from .grid import BENDING, GaitPoint, num
 from .measures import Measures
 
 
@@ -29,6 +32,7 @@ class SweepRow:
     omega: float
     amplitude: float
     offset: float
+    actuator_phase: float
     duration: float
     period: float
     status: str
@@ -59,8 +63,10 @@ class SweepRow:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> SweepRow:
-        """A row from its JSON record (a KeyError if a column is missing)."""
-        return cls(**{k: data[k] for k in COLUMNS})
+        """A row from its JSON record (a KeyError if a column is missing; a record without
+        ``actuator_phase`` is the paper's bending wave)."""
+        values = OPTIONAL | {k: data[k] for k in COLUMNS if k in data}
+        return cls(**{k: values[k] for k in COLUMNS})
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON record, columns in file order."""
@@ -72,22 +78,34 @@ class SweepRow:
 
     @property
     def point(self) -> GaitPoint:
-        return GaitPoint(self.delta, self.omega, self.amplitude, self.offset)
+        return GaitPoint(self.delta, self.omega, self.amplitude, self.offset, self.actuator_phase)
 
     @property
     def key(self) -> str:
-        """Identity: backend, options, the four gait parameters and the duration."""
+        """Identity: backend, options, the gait parameters and the duration (the actuator
+        phase only where it is not the paper's pi, so bending waves keep the keys of folders
+        written without it)."""
         fields = [self.backend, self.options]
-        fields += [num(getattr(self, k)) for k in (*GRID_FIELDS, "duration")]
+        fields += [num(getattr(self, k)) for k in ("delta", "omega", "amplitude", "offset")]
+        fields.append(num(self.duration))
+        if num(self.actuator_phase) != num(BENDING):
+            fields.append(f"actuator_phase={num(self.actuator_phase)}")
         return "|".join(fields)
 
     def sort_key(self) -> tuple:
-        """Stable file order: backend, options, omega, amplitude, offset, delta, duration."""
-        values = (self.omega, self.amplitude, self.offset, self.delta, self.duration)
+        """Stable file order: backend, options, omega, amplitude, offset, delta, actuator
+        phase, duration."""
+        values = (
+            self.omega, self.amplitude, self.offset, self.delta, self.actuator_phase,
+            self.duration,
+        )  # fmt: skip
         return (self.backend, self.options, *(float(v) for v in values))
 
 
 COLUMNS = tuple(f.name for f in dataclasses.fields(SweepRow))
+# Columns a record may lack (a folder of sweeps that did not record them), with the value that
+# such a record stands for.
+OPTIONAL = {"actuator_phase": BENDING}
 RESULT_COLUMNS = tuple(f.name for f in dataclasses.fields(Measures))
 
 
@@ -101,6 +119,7 @@ def identity(point: GaitPoint, config: SweepConfig) -> dict[str, Any]:
         "omega": point.omega,
         "amplitude": point.amplitude,
         "offset": point.offset,
+        "actuator_phase": point.actuator_phase,
         "duration": float(config.duration_for(point)),
         "period": point.period,
     }

@@ -1,8 +1,9 @@
-"""Gait sweeps: :func:`run_sweep` evaluates a grid of serpentine waves on either backend,
-resumable and parallel.
+"""Gait sweeps: :func:`run_sweep` evaluates a grid of waves on either backend, afloat or on the
+ground, resumable and parallel.
 
 Each gait (``gaitsearch.grid.GaitPoint``) starts at the floating equilibrium
-(``scenarios.gait_scenario``) and gives one :class:`~gaitsearch.rows.SweepRow`: the swimming
+(``scenarios.gait_scenario``), or on the ground at rest (``SweepConfig(terrain="ground")``,
+``scenarios.crawl``), and gives one :class:`~gaitsearch.rows.SweepRow`: the swimming
 speed of SPEC section 6, the heading, the heading drift and the mean water force over the last
 two full periods (``gaitsearch.measures``). Rows go to a results folder
 (``gaitsearch.store``) one by one as gaits finish; a rerun skips the gaits already recorded

@@ -6,10 +6,12 @@ import argparse
 import time
 from pathlib import Path
 
-from compare.backends import MJ_WATERS
+from compare.backends import MJ_GROUNDS, MJ_WATERS
 
-from .args import check_writable, int_in, int_list_in, positive_float, subset_of
+from .args import check_writable, fail, int_in, int_list_in, positive_float, subset_of
 from .simulate import add_law_argument
+
+TERRAINS = ("water", "ground")  # compare.paper.TERRAINS (not imported: --help stays quick)
 
 DESCRIPTIONS = {
     "compare": "Run the reference and the MuJoCo backend on the same scenario(s), check "
@@ -18,7 +20,10 @@ DESCRIPTIONS = {
     "paper": "Run drop, gait 1 and gait 2 on the reference model and on MuJoCo "
     "(the law and the native water), the convergence study, the native calibration and the "
     "videos; write the report and the trajectories under --out. --law volume runs them "
-    "under the volume water law (SPEC 4b) instead (no native calibration).",
+    "under the volume water law (SPEC 4b) instead (no native calibration). --terrain ground "
+    "runs the crawling studies on dry land instead (compare.crawl: a drop onto the ground, "
+    "gait 1, gait 2, a fast wave and an extension wave, each also on isotropic friction) on "
+    "MuJoCo's ground law and native ground, with a refinement of the law path's step.",
 }
 
 
@@ -26,12 +31,26 @@ def _add_common(p: argparse.ArgumentParser, name: str) -> None:
     from softsnake_mj.options import COUPLINGS, LINKS_RANGE, MjcfOptions
 
     p.add_argument("--out", required=True, help="output folder (report.json, index.html, ...)")
+    p.add_argument(
+        "--terrain",
+        choices=TERRAINS,
+        default="water",
+        help="water: the swimming studies (default); ground: the crawling studies on dry land",
+    )
     add_law_argument(p)
     p.add_argument(
         "--water",
         type=subset_of(MJ_WATERS),
         default=MJ_WATERS,
-        help=f"MuJoCo water modes to compare, comma-separated (default: {','.join(MJ_WATERS)})",
+        help=f"MuJoCo water modes to compare, comma-separated (default: {','.join(MJ_WATERS)}; "
+        "the swimming studies)",
+    )
+    p.add_argument(
+        "--ground",
+        type=subset_of(MJ_GROUNDS),
+        default=MJ_GROUNDS,
+        help="MuJoCo ground paths to compare, comma-separated (default: "
+        f"{','.join(MJ_GROUNDS)}; with --terrain ground)",
     )
     p.add_argument(
         "--links",
@@ -40,6 +59,12 @@ def _add_common(p: argparse.ArgumentParser, name: str) -> None:
         help="links per module (%(default)s)",
     )
     p.add_argument("--coupling", choices=COUPLINGS, default="equality")
+    p.add_argument(
+        "--timestep",
+        type=positive_float,
+        help="MuJoCo's physics step [s] for every run (default: derived per model, "
+        "softsnake_mj.model.derive_timestep)",
+    )
     p.add_argument("--duration", type=positive_float, help="simulated seconds of every study")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument(
@@ -53,11 +78,17 @@ def _add_common(p: argparse.ArgumentParser, name: str) -> None:
 
 
 def add_parser(sub, name: str, help_text: str) -> None:
+    from compare.crawl import CRAWL_STUDIES
     from custom_model.scenarios import SCENARIOS
 
     p = sub.add_parser(name, help=help_text, description=DESCRIPTIONS[name])
     if name == "compare":
-        p.add_argument("--scenario", choices=sorted(SCENARIOS) + ["all"], required=True)
+        p.add_argument(
+            "--scenario",
+            choices=sorted(SCENARIOS) + list(CRAWL_STUDIES) + ["all"],
+            required=True,
+            help="a study (crawl_*: with --terrain ground), or all of the terrain's",
+        )
     _add_common(p, name)
     p.add_argument(
         "--calibrate",
@@ -82,11 +113,19 @@ def _job(args: argparse.Namespace, studies, videos: bool):
     from compare.paper import Job
     from softsnake_mj.options import MjcfOptions
 
+    if args.terrain == "ground" and args.law not in ("points", "none"):
+        raise fail(
+            f"--law {args.law}: --terrain ground runs on dry land (WaterParams(model='none'))"
+        )
     return Job(
         scenarios=studies,
+        terrain=args.terrain,
         law=args.law,
         waters=args.water,
-        options=MjcfOptions(links_per_module=args.links, coupling=args.coupling),
+        grounds=args.ground,
+        options=MjcfOptions(
+            links_per_module=args.links, coupling=args.coupling, timestep=args.timestep
+        ),
         duration=args.duration,
         convergence_links=args.convergence,
         calibration_evaluations=args.calibrate,
@@ -105,6 +144,9 @@ def _print_result(cv, written: dict, wall: float) -> None:
         print("Convergence (head RMS against links per module):")
         for k, v in cv.convergence.verdicts().items():
             print(f"  {k}: {v}")
+    if cv.refinement is not None:
+        print(f"Refinement: {cv.refinement.verdict()}")
+    _print_crawl_speeds(cv)
     if cv.calibration is not None:
         c = cv.calibration
         scales = ", ".join(f"{n} x{s:.3f}" for n, s in c.scales.items())
@@ -117,6 +159,19 @@ def _print_result(cv, written: dict, wall: float) -> None:
     print("Written:")
     for key, path in written.items():
         print(f"  {key:<24} {path}")
+
+
+def _print_crawl_speeds(cv) -> None:
+    """The crawl speeds table (``compare.page.crawl_speed_rows``), when the job crawled."""
+    from compare.page import crawl_speed_rows
+
+    head, rows = crawl_speed_rows(cv)
+    if not rows:
+        return
+    print("Crawl speeds (last two periods; nothing tuned):")
+    widths = [max(len(str(x)) for x in col) for col in zip(head, *rows, strict=True)]
+    for line in (head, *rows):
+        print("  " + "  ".join(str(x).rjust(w) for x, w in zip(line, widths, strict=True)))
 
 
 def _run(job, args: argparse.Namespace) -> int:
@@ -133,13 +188,20 @@ def _run(job, args: argparse.Namespace) -> int:
 
 
 def run_compare(args: argparse.Namespace) -> int:
-    from compare.paper import STUDIES
+    from compare.crawl import is_crawl
+    from compare.paper import TERRAIN_STUDIES
 
-    studies = STUDIES if args.scenario == "all" else (args.scenario,)
+    if args.scenario == "all":
+        studies = TERRAIN_STUDIES[args.terrain]
+    elif is_crawl(args.scenario) != (args.terrain == "ground"):
+        need = "--terrain ground" if is_crawl(args.scenario) else "--terrain water"
+        raise fail(f"--scenario {args.scenario} needs {need}")
+    else:
+        studies = (args.scenario,)
     return _run(_job(args, studies, args.videos), args)
 
 
 def run_paper(args: argparse.Namespace) -> int:
-    from compare.paper import STUDIES
+    from compare.paper import TERRAIN_STUDIES
 
-    return _run(_job(args, STUDIES, not args.no_videos), args)
+    return _run(_job(args, TERRAIN_STUDIES[args.terrain], not args.no_videos), args)

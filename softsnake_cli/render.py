@@ -1,5 +1,6 @@
-"""``softsnake render``: an MP4 of one of the paper's studies, on one backend or both side by
-side (``softsnake_mj.render.render_video``), or of saved trajectories."""
+"""``softsnake render``: an MP4 of one of the paper's studies or of a crawl study
+(``compare.crawl``), on one backend or both side by side (``softsnake_mj.render.render_video``),
+or of saved trajectories."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from pathlib import Path
 from compare.backends import BACKEND_NAMES, MJ_WATERS
 
 from .args import check_writable, fail, npz_file, positive_float
+from .simulate import add_ground_argument
 
 RENDER_BACKENDS = (*BACKEND_NAMES, "both")
 
@@ -24,6 +26,7 @@ def parse_size(text: str) -> tuple[int, int]:
 
 
 def add_parser(sub, name: str, help_text: str) -> None:
+    from compare.crawl import CRAWL_STUDIES
     from custom_model.scenarios import SCENARIOS
     from softsnake_mj.suite.scene import CAMERAS
 
@@ -31,9 +34,13 @@ def add_parser(sub, name: str, help_text: str) -> None:
         name,
         help=help_text,
         description="Simulate a scenario (or load saved trajectories) and write an MP4: the "
-        "snake on the water, submerged skin points in red, simulated time in the frame.",
+        "snake on the water, submerged skin points in red, or on the carpet of the ground "
+        "(crawl_* studies), its contacts as discs sized and coloured by their load; simulated "
+        "time in the frame.",
     )
-    p.add_argument("--scenario", choices=sorted(SCENARIOS), help="study to simulate")
+    p.add_argument(
+        "--scenario", choices=sorted(SCENARIOS) + list(CRAWL_STUDIES), help="study to simulate"
+    )
     p.add_argument(
         "--backend", choices=RENDER_BACKENDS, default="mujoco", help="'both': side by side"
     )
@@ -47,6 +54,7 @@ def add_parser(sub, name: str, help_text: str) -> None:
     p.add_argument(
         "--water", choices=MJ_WATERS, default="law", help="how MuJoCo executes the water law"
     )
+    add_ground_argument(p)
     p.add_argument(
         "--trajectory",
         type=npz_file,
@@ -74,7 +82,7 @@ def load_trajectory(path: Path):
 
 def _sources(args: argparse.Namespace):
     from compare import backends
-    from custom_model import scenarios
+    from compare.paper import study
     from softsnake_mj.options import MjcfOptions
 
     if args.trajectory:
@@ -84,9 +92,10 @@ def _sources(args: argparse.Namespace):
         return trajs[0] if len(trajs) == 1 else (trajs[0], trajs[1])
     if args.scenario is None:
         raise fail("render needs --scenario or --trajectory")
-    scenario = scenarios.by_name(args.scenario, args.duration)
+    scenario = study(args.scenario, duration=args.duration)
     progress = not args.quiet
-    options = MjcfOptions(water=args.water)
+    ground = scenario.ground is not None
+    options = MjcfOptions(ground=args.ground) if ground else MjcfOptions(water=args.water)
     if args.backend == "both":
         ref = backends.run("reference", scenario, progress=progress)
         return ref, backends.run("mujoco", scenario, options, progress=progress)

@@ -7,33 +7,65 @@ import argparse
 import time
 from pathlib import Path
 
-from compare.backends import BACKEND_NAMES, MJ_WATERS
+from compare.backends import BACKEND_NAMES, MJ_GROUNDS, MJ_WATERS
+from gaitsearch.config import TERRAINS
 from gaitsearch.executors import CONNECT_TIMEOUT_S, EXECUTORS
 from gaitsearch.grid import GRID_DEFAULTS, GRID_FIELDS
 
 from .args import check_writable, fail, int_in, positive_float
 from .simulate import add_law_argument
 
-UNITS = {"delta": "rad", "omega": "rad/s", "amplitude": "bar", "offset": "bar"}
+UNITS = {
+    "delta": "rad",
+    "omega": "rad/s",
+    "amplitude": "bar",
+    "offset": "bar",
+    "actuator_phase": "rad",
+}
+VARY = {  # optimize's --vary by terrain: on the ground the actuator phase too (concertina-like)
+    "water": "delta,omega,amplitude",
+    "ground": "delta,omega,amplitude,actuator_phase",
+}
 DESCRIPTIONS = {
     "sweep": "Evaluate every gait of the grid; values are START:STOP:COUNT, a comma "
     "list or one value, numbers may use pi (e.g. 0:pi:17, pi/8,pi/3). Results go to "
     "OUT/results.csv and OUT/results.jsonl row by row; rerunning resumes; OUT/index.html "
-    "plots every backend recorded in OUT.",
+    "plots every backend recorded in OUT. --terrain ground crawls every gait on dry land "
+    "(from rest on the ground); --actuator-phase 0 is an extension wave, between 0 and pi "
+    "the concertina-like mixes.",
     "optimize": "CMA-ES over the varied parameters within their bounds; the parameters "
-    "not varied keep --delta/--omega/--amplitude/--offset (default: the paper's gait 1). "
-    "The best gaits are re-simulated on the reference backend.",
+    "not varied keep --delta/--omega/--amplitude/--offset/--actuator-phase (default: the "
+    "paper's gait 1). The best gaits are re-simulated on the reference backend. --terrain "
+    "ground searches for the fastest crawl (the actuator phase varied by default).",
 }
+
+
+def _flag(field: str) -> str:
+    """The option of a gait field: ``--actuator-phase`` for actuator_phase."""
+    return "--" + field.replace("_", "-")
 
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--backend", choices=BACKEND_NAMES, default="mujoco")
+    p.add_argument(
+        "--terrain",
+        choices=TERRAINS,
+        default="water",
+        help="water: swim from afloat (default); ground: crawl on dry land from rest",
+    )
     add_law_argument(p)
     p.add_argument(
         "--water",
         choices=MJ_WATERS,
         default="native",
         help="MuJoCo water mode (default native: batched rollouts, no Python per step)",
+    )
+    p.add_argument(
+        "--ground",
+        choices=MJ_GROUNDS,
+        default="law",
+        help="MuJoCo ground path with --terrain ground (default law: the ground law at every "
+        "step, batched as well; native: MuJoCo's contacts, one isotropic friction)",
     )
     p.add_argument(
         "--periods",
@@ -69,25 +101,33 @@ def add_parser(sub, name: str, help_text: str) -> None:
     if name == "sweep":
         for field in GRID_FIELDS:
             default = GRID_DEFAULTS[field]
-            p.add_argument(f"--{field}", default=default, help=f"[{UNITS[field]}] ({default})")
+            p.add_argument(
+                _flag(field), dest=field, default=default, help=f"[{UNITS[field]}] ({default})"
+            )
         p.add_argument(
             "--no-paper-gaits", action="store_true", help="do not add the paper's gaits 1 and 2"
         )
         p.set_defaults(func=run_sweep)
     else:
-        p.add_argument("--vary", default="delta,omega,amplitude", help="parameters to optimise")
+        p.add_argument(
+            "--vary",
+            help=f"parameters to optimise (default {VARY['water']}; with --terrain ground "
+            f"{VARY['ground']})",
+        )
         p.add_argument(
             "--bounds",
             action="append",
             metavar="NAME=LO:HI",
             help="override a bound (repeatable); defaults delta 0:pi, omega 0.25:2, "
-            "amplitude 0:1.5, offset 0:3",
+            "amplitude 0:1.5, offset 0:3, actuator_phase 0:pi",
         )
         p.add_argument("--budget", type=int, required=True, help="gait evaluations")
         p.add_argument("--seed", type=int, default=1)
         p.add_argument("--recheck", type=int, default=3, help="best gaits re-run on the reference")
         for field in GRID_FIELDS:
-            p.add_argument(f"--{field}", default=None, help=f"fixed {field} when not varied")
+            p.add_argument(
+                _flag(field), dest=field, default=None, help=f"fixed {field} when not varied"
+            )
         p.set_defaults(func=run_optimize)
     _common(p)
 
@@ -100,8 +140,23 @@ def _config(args: argparse.Namespace):
     if args.scheduler and args.executor != "dask":
         raise fail("--scheduler needs --executor dask")
     takes = backends.get(args.backend).takes_options
-    options = MjcfOptions(water=args.water) if takes else None
-    return SweepConfig(args.backend, args.periods, args.duration, options, law=args.law)
+    ground = args.terrain == "ground"
+    if ground and args.law not in ("points", "none"):
+        raise fail(f"--law {args.law}: --terrain ground crawls on dry land")
+    options = None
+    if takes:
+        options = MjcfOptions(ground=args.ground) if ground else MjcfOptions(water=args.water)
+    return SweepConfig(
+        args.backend, args.periods, args.duration, options, law=args.law, terrain=args.terrain
+    )
+
+
+def _phase(row) -> str:
+    """`` actuator_phase=...`` where a gait is not the paper's bending wave, else nothing."""
+    from gaitsearch.grid import BENDING
+
+    same = abs(row.actuator_phase - BENDING) < 1e-12
+    return "" if same else f" actuator_phase={row.actuator_phase:.4g}"
 
 
 def _print_sweep(result, n_points: int, backend: str, wall: float) -> None:
@@ -118,6 +173,7 @@ def _print_sweep(result, n_points: int, backend: str, wall: float) -> None:
     print(
         f"  fastest            {best.speed * 1e3:.3f} mm/s at delta={best.delta:.4f} "
         f"omega={best.omega:.4g} amplitude={best.amplitude:.4g} offset={best.offset:.4g}"
+        + _phase(best)
     )
     g1 = [r for r in ok if r.label == "gait1"]
     if g1 and g1[0].speed > 0:
@@ -151,6 +207,8 @@ def run_sweep(args: argparse.Namespace) -> int:
 
 
 def _print_optimize(result, backend: str, wall: float) -> None:
+    from gaitsearch.grid import GaitPoint
+
     s = result.summary
     print(
         f"{s['evaluations']} evaluations on {backend} in {s['generations']} generations, "
@@ -168,9 +226,12 @@ def _print_optimize(result, backend: str, wall: float) -> None:
                 ratio = b.get(f"x_baseline_{name}") or 0.0
                 speeds.append(f"{name} {v * 1e3:.3f} mm/s ({ratio:.2f}x gait 1)")
         flag = " APPROXIMATION ONLY" if b.get("approximation_only") else ""
+        point = GaitPoint(*(b[k] for k in GRID_FIELDS))
         print(
             f"  best {i}             delta={b['delta']:.4f} omega={b['omega']:.4g} "
-            f"amplitude={b['amplitude']:.4g} offset={b['offset']:.4g}: " + ", ".join(speeds) + flag
+            f"amplitude={b['amplitude']:.4g} offset={b['offset']:.4g}{_phase(point)}: "
+            + ", ".join(speeds)
+            + flag
         )
 
 
@@ -178,7 +239,8 @@ def run_optimize(args: argparse.Namespace) -> int:
     from gaitsearch.grid import GaitPoint, eval_number
     from gaitsearch.optimize import PAPER_GAIT1, SearchSpace, optimize, parse_bounds
 
-    vary = tuple(v.strip() for v in args.vary.split(",") if v.strip())
+    vary_text = args.vary if args.vary is not None else VARY[args.terrain]
+    vary = tuple(v.strip() for v in vary_text.split(",") if v.strip())
     fixed = {}
     for name, default in zip(GRID_FIELDS, PAPER_GAIT1, strict=True):
         text = getattr(args, name)

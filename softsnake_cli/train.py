@@ -1,9 +1,11 @@
 """``softsnake train``: learn a soft-snake task with random search, then check the transfer.
 
 Runs :func:`training.train` (augmented random search over a small periodic policy, numpy only,
-resumable from its folder's checkpoint), then replays the learned policy on MuJoCo and
-open-loop on the reference model (:func:`training.transfer.run_transfer`) and writes the
-report (learning curve, transfer figure, report.json, report.html) into ``--out``.
+resumable from its folder's checkpoint) on a swim task (``--law``, ``--water``) or a crawl
+task on dry ground (``--ground``), then replays the learned policy on MuJoCo and open-loop on
+the reference model (:func:`training.transfer.run_transfer`: swimming, or crawling on the same
+ground) and writes the report (learning curve, transfer figure, report.json, report.html) into
+``--out``.
 """
 
 from __future__ import annotations
@@ -15,13 +17,18 @@ from .args import check_writable, int_in, positive_float
 
 LAWS = ("points", "volume")  # WaterParams.model
 WATERS = ("law", "native")  # MjcfOptions.water
+GROUNDS = ("law", "native")  # MjcfOptions.ground
+TASKS = ("swim", "swim_to_target", "crawl", "crawl_to_target")
 
 
 def add_parser(sub, name: str, help_text: str) -> None:
     p = sub.add_parser(name, help=help_text, description=__doc__.splitlines()[0])
-    p.add_argument("--task", choices=("swim", "swim_to_target"), default="swim")
-    p.add_argument("--law", choices=LAWS, default="points", help="the water law")
+    p.add_argument("--task", choices=TASKS, default="swim", help="crawl*: on dry ground")
+    p.add_argument("--law", choices=LAWS, default="points", help="the water law (swim*)")
     p.add_argument("--water", choices=WATERS, default="law", help="how MuJoCo executes it")
+    p.add_argument(
+        "--ground", choices=GROUNDS, default="law", help="how MuJoCo executes the ground (crawl*)"
+    )
     p.add_argument("--out", required=True, help="run folder (checkpoint, figures, report)")
     p.add_argument("--iterations", type=int_in(1, 100000), default=20)
     p.add_argument("--directions", type=int_in(1, 1000), default=4, help="per iteration")
@@ -46,12 +53,18 @@ def run(args: argparse.Namespace) -> int:
 
     if args.top > args.directions:
         raise fail(f"--top ({args.top}) must not exceed --directions ({args.directions})")
+    crawls = args.task.startswith("crawl")
+    if crawls and (args.law, args.water) != ("points", "law"):
+        raise fail(f"--law and --water choose a water; --task {args.task} crawls on dry ground")
+    if not crawls and args.ground != "law":
+        raise fail(f"--ground chooses the crawl tasks' ground; --task {args.task} swims")
     out = Path(args.out)
     check_writable(out)
     config = TrainConfig(
         task=args.task,
         law=args.law,
         water=args.water,
+        ground=args.ground,
         time_limit=args.time_limit,
         iterations=args.iterations,
         directions=args.directions,

@@ -1,6 +1,6 @@
-"""``softsnake validate``: the validation envelope (``compare.envelope``) on both
-backends at MuJoCo's default options, and the accuracy-speed chart (``compare.tradeoff``),
-written as OUT/envelope.json, OUT/envelope.html and PNG charts."""
+"""``softsnake validate``: the validation envelope (``compare.envelope``, afloat and on the
+ground) on both backends at MuJoCo's default options, and the accuracy-speed chart
+(``compare.tradeoff``), written as OUT/envelope.json, OUT/envelope.html and PNG charts."""
 
 from __future__ import annotations
 
@@ -20,11 +20,24 @@ def add_parser(sub, name: str, help_text: str) -> None:
         help=help_text,
         description="Run the validation envelope (module counts 1-6, stiffness, damping, "
         "drag and support, omega 0.25-2 rad/s, delta 0-pi, ramped starts, random pressures, "
-        "drops) on the reference and on MuJoCo for each water mode, judge every case against "
-        "compare.tolerances.ENVELOPE_TARGETS and chart error against real-time factor.",
+        "drops, and crawls on the ground: friction, ground stiffness, slip speed, module "
+        "counts, omega, an extension wave) on the reference and on MuJoCo for each water mode "
+        "(on the ground: each ground path), judge every case against "
+        "compare.tolerances.ENVELOPE_TARGETS (CRAWL_TARGETS on the ground) and chart error "
+        "against real-time factor.",
     )
     p.add_argument("--out", required=True, help="folder for envelope.json, envelope.html, PNGs")
-    p.add_argument("--quick", action="store_true", help="the 3-case subset (~1 min)")
+    p.add_argument(
+        "--quick",
+        action="store_true",
+        help="the quick subset: 3 cases afloat and 1 on the ground (~1-2 min)",
+    )
+    p.add_argument(
+        "--terrain",
+        choices=("all", "water", "ground"),
+        default="all",
+        help="the cases afloat, on the ground, or all (default)",
+    )
     p.add_argument(
         "--water",
         type=subset_of(MJ_WATERS),
@@ -53,7 +66,8 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise fail(f"--out {str(out)!r} is a file, not a folder")
-    selected = envelope.select(names, quick=args.quick)  # ValueError: unknown names, exit 2
+    # ValueError: unknown names, exit 2
+    selected = envelope.select(names, quick=args.quick, terrain=args.terrain)
     check_writable(out)
 
     def log(line: str) -> None:
@@ -64,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     log(f"validate: {len(selected)} cases on {', '.join(args.water)}")
     env = envelope.run_envelope(selected, args.water, log=log)
     points = None
-    if not args.no_tradeoff:
+    if not args.no_tradeoff and args.terrain != "ground":  # the tradeoff's gaits swim
         configs = tradeoff.select_configs(tradeoff.QUICK_CONFIGS if args.quick else None)
         configs = [c for c in configs if dict(c.fields).get("water", "law") in args.water]
         gaits = ("omega_2",) if args.quick else None

@@ -2,10 +2,14 @@
 
 Importing this module registers
 
-    SoftSnake-Swim-v0              the dm_control task ``soft_snake/swim``
-    SoftSnake-SwimToTarget-v0      the dm_control task ``soft_snake/swim_to_target``
-    SoftSnake-SwimFlat-v0          the same tasks with one flat float64 ``Box`` observation
-    SoftSnake-SwimToTargetFlat-v0  (the dm_control keys concatenated in their order)
+    SoftSnake-Swim-v0               the dm_control task ``soft_snake/swim``
+    SoftSnake-SwimToTarget-v0       the dm_control task ``soft_snake/swim_to_target``
+    SoftSnake-Crawl-v0              the dm_control task ``soft_snake/crawl`` (on the ground)
+    SoftSnake-CrawlToTarget-v0      the dm_control task ``soft_snake/crawl_to_target``
+    SoftSnake-SwimFlat-v0           the same tasks with one flat float64 ``Box`` observation
+    SoftSnake-SwimToTargetFlat-v0   (the dm_control keys concatenated in their order)
+    SoftSnake-CrawlFlat-v0
+    SoftSnake-CrawlToTargetFlat-v0
 
 so that ``gymnasium.make("SoftSnake-Swim-v0", render_mode="rgb_array")`` works. Each wraps the
 dm_control environment of ``softsnake_mj.suite.load`` (same physics, actions, observations and
@@ -23,8 +27,8 @@ naming the simulated time (``on_divergence="raise"``, the default), or, with
 the episode with ``terminated=True``, reward 0 and ``info["divergence"]`` the message; either
 way ``reset()`` starts a clean episode. ``reset(seed=...)`` reseeds the task's random state;
 the same seed gives the same episode, bit for bit. ``render()`` returns an RGB frame (H, W, 3)
-uint8 from ``camera`` with the submerged skin points in red (``RecordVideo`` needs moviepy,
-installed by the ``gym`` extra).
+uint8 from ``camera`` with the submerged skin points in red (none on dry land; ``RecordVideo``
+needs moviepy, installed by the ``gym`` extra).
 """
 
 from __future__ import annotations
@@ -46,10 +50,17 @@ from dm_control.rl.control import PhysicsError
 from . import suite
 from .render import DEFAULT_SIZE, FrameRenderer, check_size, physics_frame
 
-ENV_IDS = {"SoftSnake-Swim-v0": "swim", "SoftSnake-SwimToTarget-v0": "swim_to_target"}
+ENV_IDS = {
+    "SoftSnake-Swim-v0": "swim",
+    "SoftSnake-SwimToTarget-v0": "swim_to_target",
+    "SoftSnake-Crawl-v0": "crawl",
+    "SoftSnake-CrawlToTarget-v0": "crawl_to_target",
+}
 FLAT_ENV_IDS = {
     "SoftSnake-SwimFlat-v0": "swim",
     "SoftSnake-SwimToTargetFlat-v0": "swim_to_target",
+    "SoftSnake-CrawlFlat-v0": "crawl",
+    "SoftSnake-CrawlToTargetFlat-v0": "crawl_to_target",
 }
 ON_DIVERGENCE = ("raise", "terminate")
 
@@ -74,10 +85,11 @@ class SoftSnakeEnv(gymnasium.Env):
     """A soft-snake dm_control task as a Gymnasium environment.
 
     Args:
-        task_name: "swim" or "swim_to_target".
+        task_name: "swim", "swim_to_target", "crawl" or "crawl_to_target".
         render_mode: None or "rgb_array".
         task_kwargs: the task's arguments (``softsnake_mj.suite.load``), e.g. ``time_limit``
-            [s], ``law`` "points"|"volume", ``water`` "law"|"native", ``links_per_module``.
+            [s], ``law`` "points"|"volume" and ``water`` "law"|"native" (swim tasks),
+            ``ground`` "law"|"native" (crawl tasks), ``links_per_module``.
         camera: the camera of ``render()`` (``softsnake_mj.suite.scene.CAMERAS``).
         size: (width, height) of ``render()`` frames [px].
         flat: one flat ``Box`` observation instead of the ``Dict``.

@@ -1,6 +1,7 @@
 """The snake as a dm_control ``Physics``, stepped by the one stepper of every path.
 
-The law acts inside MuJoCo's step (the compiled passive callback, ``softsnake_mj.law``).
+The laws act inside MuJoCo's step (the compiled passive callback, ``softsnake_mj.law``): the
+water's and, on a ground (SPEC 4d, ``build(..., ground=...)``), the ground's.
 dm_control's legacy step keeps the state "step-1 current" (positions and velocities of mjData
 in sync with qpos/qvel after every step); this class keeps that invariant and completes each
 step with :meth:`softsnake_mj.stepper.Stepper.physics_step`:
@@ -25,31 +26,51 @@ import numpy as np  # noqa: E402
 from dm_control import mujoco as dm_mujoco  # noqa: E402
 from dm_control.rl.control import PhysicsError  # noqa: E402
 
-from custom_model.params import SnakeParams, WaterParams  # noqa: E402
+from custom_model.params import GroundParams, SnakeParams, WaterParams  # noqa: E402
 
 from .law.readout import LawReadout  # noqa: E402
 from .law.tables import U_STATUS  # noqa: E402
 from .model import chain_geometry, prepare  # noqa: E402
 from .model.controls import pressure_count  # noqa: E402
+from .model.geometry import ChainGeometry  # noqa: E402
+from .model.native_ground import contact_nodes  # noqa: E402
 from .model.root import joint_addresses  # noqa: E402
 from .options import MjcfOptions  # noqa: E402
 from .stepper import Stepper  # noqa: E402
 from .suite.scene import scene_xml  # noqa: E402
-from .water.mode import acting_water  # noqa: E402
+from .water.ground_readout import NativeGroundReadout  # noqa: E402
+from .water.mode import acting_ground, acting_water  # noqa: E402
 
 
 @dataclass(frozen=True)
 class SnakeConfig:
-    """What a ``SnakePhysics`` was built from (its skin kernel needs it)."""
+    """What a ``SnakePhysics`` was built from (its skin kernel needs it); ``ground`` the
+    ground the tubes touch (SPEC 4d) or None."""
 
     params: SnakeParams
     water: WaterParams
     options: MjcfOptions
+    ground: GroundParams | None = None
 
     @property
     def water_mode(self) -> str:
         """The water that acts: "law", "native" or "none" (``acting_water``)."""
         return acting_water(self.water, self.options)
+
+    @property
+    def ground_mode(self) -> str:
+        """The ground that acts: "law", "native" or "none" (``acting_ground``)."""
+        return acting_ground(self.ground, self.options)
+
+
+def native_contact_modules(geometry: ChainGeometry, n_modules: int) -> np.ndarray:
+    """The module (K,) of each of :meth:`SnakePhysics.contacts`' native ground contacts, in
+    the readout's order (``native_ground.contact_nodes``: capsule by capsule, tail to head,
+    the +r tube then the -r one): floor(node / links per module), clipped to the modules (a
+    contact on a node shared by two modules is the head-side module's). The rule
+    :meth:`SnakePhysics.module_normal_forces` sums the native ground by."""
+    node = contact_nodes(geometry)
+    return np.clip(np.floor(node / geometry.N + 1e-9), 0, n_modules - 1).astype(int)
 
 
 class SnakePhysics(dm_mujoco.Physics):
@@ -63,6 +84,10 @@ class SnakePhysics(dm_mujoco.Physics):
     _readout: LawReadout | None = None
     _stepper: Stepper | None = None
     _nb: int = 0
+    _native_ground: NativeGroundReadout | None = None
+    _contact_module: np.ndarray | None = None  # (K,) the module of each ground law contact
+    _probe: mujoco.MjData | None = None  # scratch data for the native contacts' forces
+    _module_of_geom: np.ndarray | None = None  # (ngeom,) module of a native capsule, else -1
 
     @classmethod
     def build(
@@ -71,14 +96,24 @@ class SnakePhysics(dm_mujoco.Physics):
         water: WaterParams | None = None,
         options: MjcfOptions | None = None,
         *,
+        ground: GroundParams | None = None,
         target: bool = False,
     ) -> SnakePhysics:
-        """Compile the decorated snake (``softsnake_mj.suite.scene``) and its skin kernel."""
+        """Compile the decorated snake (``softsnake_mj.suite.scene``) and its skin kernel;
+        ``ground`` the ground the tubes touch (SPEC 4d; None: none), executed as
+        ``options.ground`` says (``acting_ground``).
+
+        Raises:
+            ValueError: options that contradict the water or the ground (both fields named).
+        """
         config = SnakeConfig(
-            params or SnakeParams(), water or WaterParams(), options or MjcfOptions()
+            params or SnakeParams(), water or WaterParams(), options or MjcfOptions(), ground
         )
         config.water_mode  # noqa: B018  (raises for options that contradict the water)
-        xml = scene_xml(config.params, config.water, config.options, target=target)
+        config.ground_mode  # noqa: B018  (raises for MjcfOptions.ground without a ground)
+        xml = scene_xml(
+            config.params, config.water, config.options, ground=config.ground, target=target
+        )
         physics = cls.from_xml_string(xml)
         physics.configure(config)
         return physics
@@ -95,7 +130,19 @@ class SnakePhysics(dm_mujoco.Physics):
         geo = chain_geometry(config.params, config.water, o.links_per_module)
         self._nb = geo.nb
         self._readout = LawReadout(model, config.params, config.water, geo, o.actuation, o.root)
-        self._stepper = Stepper(model, o, config.water_mode)
+        self._stepper = Stepper(model, o, config.water_mode, config.ground_mode)
+        self._native_ground = None
+        self._probe = None
+        self._contact_module = None
+        n = config.params.n_modules
+        if config.ground_mode == "law":  # 2 tubes x S slices per module, module by module
+            self._contact_module = np.repeat(np.arange(n), 2 * config.ground.slices_per_module)
+        elif config.ground_mode == "native":
+            self._native_ground = NativeGroundReadout(model, geo)
+            self._module_of_geom = np.full(model.ngeom, -1)
+            # both contacts of a capsule lie at its node: one module per capsule
+            modules = native_contact_modules(geo, n)[::2]
+            self._module_of_geom[self._native_ground.capsules] = modules
 
     @property
     def config(self) -> SnakeConfig:
@@ -114,6 +161,12 @@ class SnakePhysics(dm_mujoco.Physics):
         """How every physics step is taken (the refined start, the split)."""
         self.config  # noqa: B018  (raises if unconfigured)
         return self._stepper
+
+    @property
+    def native_ground(self) -> NativeGroundReadout | None:
+        """What MuJoCo's native ground contacts applied (``ground="native"``; else None)."""
+        self.config  # noqa: B018  (raises if unconfigured)
+        return self._native_ground
 
     def copy(self, share_model: bool = False) -> SnakePhysics:
         new = super().copy(share_model=share_model)
@@ -191,6 +244,82 @@ class SnakePhysics(dm_mujoco.Physics):
         return pressure_count(self.model.ptr) if n is None else n
 
     def skin(self) -> tuple[np.ndarray, np.ndarray]:
-        """Skin points (P, 3) [m] and their submerged mask (P,) at the current state."""
+        """Skin points (P, 3) [m] and their submerged mask (P,) at the current state (none
+        submerged without water, ``WaterParams(model="none")``)."""
         _, pts, _ = self.readout.rings(self.data.ptr)
-        return pts, pts[:, 2] < self.config.water.surface_z
+        water = self.config.water
+        if water.model == "none":
+            return pts, np.zeros(len(pts), bool)
+        return pts, pts[:, 2] < water.surface_z
+
+    # -- the ground ---------------------------------------------------------------------------
+    def contacts(self) -> dict[str, np.ndarray]:
+        """The ground's contacts at the current state, as the Trajectory's fields:
+        ``contact_point`` (K, 3) [m], ``contact_normal`` (K,) [N] and ``contact_friction``
+        (K, 3) [N]. Under the ground law, what the law applies at this state (its readout: K =
+        2 tubes x ``slices_per_module`` x n, module by module); under the native ground,
+        MuJoCo's contact forces of the tubes (K = 4 per link), solved on a scratch copy
+        of the state so that the episode's own data, its solver warm start included, stays
+        untouched.
+
+        Raises:
+            ValueError: the physics has no ground.
+            custom_model.errors.KinematicsError: a contact slice stands vertically.
+        """
+        mode = self.config.ground_mode
+        if mode == "none":
+            raise ValueError("no ground acts on this physics (SnakePhysics.build(ground=None))")
+        if mode == "law":
+            return self.readout.contacts(self.data.ptr)
+        return self._native_ground.contacts(self.model.ptr, self._solved())
+
+    def _solved(self) -> mujoco.MjData:
+        """A scratch copy of the state after ``mj_forward``: the native contacts' forces at
+        this state, the episode's data untouched."""
+        m = self.model.ptr
+        if self._probe is None:
+            self._probe = mujoco.MjData(m)
+        mujoco.mj_copyData(self._probe, m, self.data.ptr)
+        mujoco.mj_forward(m, self._probe)
+        return self._probe
+
+    def module_normal_forces(self) -> np.ndarray:
+        """The ground's normal force on each module (n,) [N], from tail to head: the sum of
+        :meth:`contacts`' normal forces over the module's contacts. Resting straight under the
+        ground law, each module carries its weight m g; the native contacts lump the tube at
+        a few points per link, so there only the total is the body's weight.
+
+        Raises:
+            ValueError: the physics has no ground.
+        """
+        n = self.config.params.n_modules
+        if self.config.ground_mode == "native":
+            return self._native_module_normals()
+        normal = self.contacts()["contact_normal"]
+        return np.bincount(self._contact_module, weights=normal, minlength=n)
+
+    def _native_module_normals(self) -> np.ndarray:
+        """:meth:`module_normal_forces` of the native ground from the solver's constraint
+        forces (the normal row of each contact's elliptic cone, the sum of its pyramid's edges
+        otherwise, as ``mj_contactForce``), array-wise: the same numbers as summing
+        :meth:`contacts`, without its per-contact loop. A contact belongs to its capsule's
+        module (:func:`native_contact_modules`)."""
+        m, d = self.model.ptr, self._solved()
+        n = self.config.params.n_modules
+        ncon = d.ncon
+        out = np.zeros(n)
+        if ncon == 0:
+            return out
+        con = d.contact
+        module = self._module_of_geom[con.geom[:ncon]].max(axis=1)  # the capsule's module
+        adr, dim = con.efc_address[:ncon], con.dim[:ncon]
+        ok = (module >= 0) & (adr >= 0)
+        module, adr, dim = module[ok], adr[ok], dim[ok]
+        if m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
+            normal = d.efc_force[adr]
+        else:  # the pyramid's 2 (dim - 1) edges each carry a share of the normal force
+            rows = np.maximum(2 * (dim - 1), 1)
+            normal = np.array(
+                [d.efc_force[a : a + r].sum() for a, r in zip(adr, rows, strict=True)]
+            )
+        return np.bincount(module, weights=normal, minlength=n)

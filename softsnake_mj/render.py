@@ -8,7 +8,11 @@ skin points in red as in the paper's figures and the simulated time and backend 
 the frame. A trajectory poses the chain through :mod:`softsnake_mj.pose` (the red points are
 the trajectory's own skin points, not the posed chain's); a trajectory of the volume law shows
 its hull instead (capsules of radius ``hull_radius`` at the slice centres, the submerged slices
-tinted, the waterline drawn: :class:`softsnake_mj.renderer.HullOverlay`). MP4 files are
+tinted, the waterline drawn: :class:`softsnake_mj.renderer.HullOverlay`). A trajectory with a
+ground (SPEC 4d) stands on the scene's carpet floor at the ground's height (dry land: no water
+surface) with its loaded contacts drawn as discs sized and coloured by their normal force
+(:class:`softsnake_mj.renderer.ContactMarkers`), the tracking cameras following it as afloat.
+MP4 files are
 written with mediapy through the ffmpeg binary of ``imageio-ffmpeg``, to a temporary file
 renamed into place at the end, so an interrupted render leaves no broken video.
 """
@@ -26,6 +30,7 @@ import mujoco
 import numpy as np
 
 from custom_model.gaits import paper_gait_by_name
+from custom_model.params import GroundParams
 from custom_model.progress import is_terminal
 from custom_model.trajectory import Trajectory
 
@@ -35,6 +40,7 @@ from .renderer import (
     DEFAULT_SIZE,
     FPS_RANGE,
     SIZE_RANGE,
+    ContactMarkers,
     Frame,
     FrameRenderer,
     HullOverlay,
@@ -50,6 +56,7 @@ POSE_TIMESTEP = 0.01  # s, the (unused) step of the models that only pose trajec
 __all__ = [
     "CAMERAS",
     "DEFAULT_SIZE",
+    "ContactMarkers",
     "FPS_RANGE",
     "SIZE_RANGE",
     "FrameRenderer",
@@ -58,19 +65,41 @@ __all__ = [
     "camera_id",
     "check_fps",
     "check_size",
+    "contact_markers",
     "frames",
     "gait_policy",
     "hull_overlay",
     "physics_frame",
     "render_video",
+    "trajectory_ground",
     "trajectory_model",
     "trajectory_qpos",
 ]
 
 
+def trajectory_ground(traj: Trajectory) -> GroundParams | None:
+    """The ground of the scenario ``traj`` ran (its metadata), None without one."""
+    ground = (traj.metadata or {}).get("scenario", {}).get("ground")
+    return None if ground is None else GroundParams(**ground)
+
+
+def contact_markers(traj: Trajectory, i: int, weight: float) -> ContactMarkers | None:
+    """The ground contacts of sample i (None without contacts), each disc scaled by its normal
+    force over the even share of the weight [N] over the contacts."""
+    if traj.contact_point is None or traj.contact_normal is None:
+        return None
+    k = traj.contact_normal.shape[1]
+    return ContactMarkers(traj.contact_point[i], traj.contact_normal[i], weight / max(k, 1))
+
+
 def _label(traj: Trajectory) -> str:
     meta = traj.metadata or {}
     law = meta.get("scenario", {}).get("water", {}).get("model", "points")
+    if "ground" in meta.get("scenario", {}) and law == "none":  # dry land: say the ground
+        if traj.backend == "reference":
+            return "reference model (ground)"
+        ground = meta.get("solver", {}).get("ground")
+        return f"MuJoCo (ground {ground})" if ground else "MuJoCo (ground)"
     if traj.backend == "reference":
         return "reference model" if law == "points" else f"reference model ({law} law)"
     water = meta.get("solver", {}).get("water")
@@ -106,11 +135,12 @@ class _TrajectoryView:
     def __init__(self, traj, camera, size, shadows, links_per_module) -> None:
         self.traj = traj
         self.params, self.water, self.links = trajectory_model(traj, links_per_module)
+        self.ground = trajectory_ground(traj)
         w, h = size
         # Posed, never stepped: a fixed timestep skips the generator's stability analysis.
         options = MjcfOptions(links_per_module=self.links, timestep=POSE_TIMESTEP)
         self.layout = (pose_actuation(traj), options.root)
-        xml = scene_xml(self.params, self.water, options, offscreen=(w, h))
+        xml = scene_xml(self.params, self.water, options, ground=self.ground, offscreen=(w, h))
         self.model = mujoco.MjModel.from_xml_string(xml)
         self.data = mujoco.MjData(self.model)
         self.renderer = FrameRenderer(self.model, size, camera, shadows)
@@ -128,7 +158,10 @@ class _TrajectoryView:
         t = self.traj
         hull = hull_overlay(t, i, self.water)
         pts = None if hull is not None else t.skin[i][t.submerged[i]]
-        return self.renderer.render(self.data, pts, f"t = {t.t[i]:.2f} s", self.label, hull)
+        contacts = contact_markers(t, i, self.params.weight) if self.ground else None
+        return self.renderer.render(
+            self.data, pts, f"t = {t.t[i]:.2f} s", self.label, hull, contacts
+        )
 
     def close(self) -> None:
         self.renderer.close()

@@ -1,6 +1,7 @@
 """MuJoCo's off-screen OpenGL renderer of one model from one camera, with the submerged skin
 points stamped on as red discs (or, under the volume law, the hull and its waterline drawn as
-extra scene geoms) and text written into the frame with ``mjr_overlay``.
+extra scene geoms), the ground contacts stamped on as discs sized and coloured by their normal
+force (:class:`ContactMarkers`) and text written into the frame with ``mjr_overlay``.
 
 The OpenGL backend is :mod:`softsnake_mj.gl`'s (``MUJOCO_GL``, "egl" when unset).
 """
@@ -31,6 +32,16 @@ HULL_WET_RGBA = (0.8, 0.15, 0.85, 0.55)
 WATERLINE_RGBA = (1.0, 0.9, 0.1, 1.0)
 WATERLINE_RADIUS = 0.0015  # m
 HULL_GEOMS = 400  # room in the scene for the hull's geoms (3 per slice, 60 slices by default)
+
+# The ground contacts (SPEC 4d): a disc per loaded contact, its radius CONTACT_RADIUS times
+# sqrt(N / share) within CONTACT_SCALE (share: the contact's part of the weight when the body
+# rests straight, so the disc's area follows the load), its colour through CONTACT_RAMP from
+# yellow (no load) over cyan (the share) to violet (twice the share and more): none of them is
+# in the scene (the carpet is brown, the body orange, the submerged points red).
+CONTACT_RADIUS = 0.003  # m, half the tubes' radius
+CONTACT_SCALE = (0.5, 2.0)
+CONTACT_RAMP = np.array([[255, 230, 40], [40, 220, 220], [90, 40, 255]], float)
+CONTACT_RIM = np.array([10, 20, 60], np.uint8)
 
 Frame = np.ndarray  # (H, W, 3) uint8
 
@@ -80,6 +91,35 @@ class HullOverlay:
                 for m, h in zip(mid[crossing], half[crossing], strict=True)
             ]
         return out
+
+
+@dataclass(frozen=True)
+class ContactMarkers:
+    """The ground contacts of one sample (``Trajectory.contact_point``, ``contact_normal``).
+
+    Attributes:
+        points: (K, 3) contact points [m] (where each tube's lowest line meets the ground).
+        normal: (K,) normal forces [N] (0: the contact carries nothing, not drawn).
+        share: the normal force of one contact when the weight is shared evenly, W / K [N].
+    """
+
+    points: np.ndarray
+    normal: np.ndarray
+    share: float
+
+    def loaded(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Points (M, 3) of the loaded contacts, their disc radii (M,) [m] and colours (M, 3)
+        (uint8)."""
+        n = np.asarray(self.normal, float)
+        on = n > 0
+        load = n[on] / max(self.share, 1e-12)
+        lo, hi = CONTACT_SCALE
+        radius = CONTACT_RADIUS * np.clip(np.sqrt(load), lo, hi)
+        stops = np.arange(len(CONTACT_RAMP), dtype=float)  # the ramp at 0, 1, 2 shares
+        x = np.clip(load, 0.0, stops[-1])
+        colour = np.stack([np.interp(x, stops, CONTACT_RAMP[:, c]) for c in range(3)], axis=1)
+        colour = np.rint(colour).astype(np.uint8)
+        return np.asarray(self.points, float)[on], radius, colour
 
 
 def add_capsules(scene: mujoco.MjvScene, capsules) -> None:
@@ -189,6 +229,7 @@ class FrameRenderer:
         left: str | None = None,
         right: str | None = None,
         hull: HullOverlay | None = None,
+        contacts: ContactMarkers | None = None,
     ) -> Frame:
         """One frame (H, W, 3) of ``data`` (kinematics and camera poses must be current).
 
@@ -196,6 +237,7 @@ class FrameRenderer:
             points: world positions (K, 3) [m] drawn as red discs (the submerged points).
             left, right: text written at the top left and top right.
             hull: the volume law's hull and waterline, drawn into the scene (instead of points).
+            contacts: the ground contacts, drawn on top as discs sized and coloured by load.
         """
         self._gl.make_current()
         scene = self._scene
@@ -219,6 +261,8 @@ class FrameRenderer:
         frame = np.flipud(self._rgb).copy()  # OpenGL's rows run bottom-up
         if points is not None and len(points):
             self._stamp(frame, data, np.asarray(points, float))
+        if contacts is not None:
+            self._stamp_contacts(frame, data, contacts)
         return frame
 
     def project(self, data: mujoco.MjData, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -257,6 +301,38 @@ class FrameRenderer:
             rows = np.rint(pix[:, 1])[:, None].astype(int) + dv[disc][None, :]
             inside = (cols >= 0) & (cols < self.width) & (rows >= 0) & (rows < self.height)
             frame[rows[inside], cols[inside]] = colour
+
+    def _focal(self) -> float:
+        """The camera's focal length [px]."""
+        fovy = self.model.cam_fovy[self._cam.fixedcamid]
+        return 0.5 * self.height / math.tan(math.radians(fovy) / 2)
+
+    def _stamp_contacts(self, frame: Frame, data: mujoco.MjData, contacts: ContactMarkers) -> None:
+        """Draw the loaded contacts as discs (dark rim) on top of the frame, each of its own
+        radius and colour (:meth:`ContactMarkers.loaded`), seen through the body as the
+        submerged points are; discs of one radius (to half a pixel) are stamped at once."""
+        points, radius, colour = contacts.loaded()
+        if not len(points):
+            return
+        pix, depth = self.project(data, points)
+        front = depth > 1e-6
+        pix, depth, radius, colour = pix[front], depth[front], radius[front], colour[front]
+        r_px = np.maximum(0.75, np.round(2.0 * self._focal() * radius / depth) / 2.0)
+        centre = np.rint(pix).astype(int)
+        for r in np.unique(r_px):
+            group = r_px == r
+            rings = ((r + 1.0, None),) if r >= 2.0 else ()
+            for rr, fill in (*rings, (r, colour[group])):
+                k = int(math.ceil(rr))
+                du, dv = np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1))
+                disc = du * du + dv * dv <= rr * rr
+                cols = centre[group, 0][:, None] + du[disc][None, :]
+                rows = centre[group, 1][:, None] + dv[disc][None, :]
+                col = np.broadcast_to(
+                    CONTACT_RIM if fill is None else fill[:, None, :], (*cols.shape, 3)
+                )
+                inside = (cols >= 0) & (cols < self.width) & (rows >= 0) & (rows < self.height)
+                frame[rows[inside], cols[inside]] = col[inside]
 
     def close(self) -> None:
         if self._gl is not None:

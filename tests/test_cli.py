@@ -59,6 +59,22 @@ def test_simulate_law_volume_on_both_backends(tmp_path, capsys):
     assert exc.value.code == 2 and "invalid choice: 'bubbles'" in capsys.readouterr().err
 
 
+def test_simulate_a_crawl_study_on_the_ground(tmp_path, capsys):
+    """A crawl study runs on dry land: the summary reports the ground's normal force against
+    the weight (a body resting on it carries the weight to the reference's static tolerance)
+    and no water force; the trajectory has the contacts (2 tubes x 60 slices)."""
+    out = tmp_path / "crawl.npz"
+    argv = ["simulate", "--scenario", "crawl_gait2", "--duration", "0.1", "--quiet"]
+    assert main([*argv, "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "ground force z" in text and "water force z" not in text
+    assert "120 contacts loaded" in text
+    tr = Trajectory.load(out)
+    assert tr.contact_normal.shape == (len(tr), 120)
+    assert tr.contact_normal[0].sum() == pytest.approx(0.3 * 9.81, rel=1e-9)  # at rest
+    assert tr.metadata["scenario"]["water"]["model"] == "none"
+
+
 def test_bad_arguments_are_clear_errors(tmp_path, capsys):
     with pytest.raises(SystemExit):
         main(["simulate", "--scenario", "swim"])

@@ -63,13 +63,19 @@ class PeriodicPolicy:
         return np.clip(u, -1.0, 1.0)
 
 
-def wave_theta(policy: PeriodicPolicy, omega: float, delta: float = math.pi / 8) -> np.ndarray:
-    """The parameters of the paper's serpentine wave (SPEC 5, A = offset = 1.5 bar: u =
-    sin(omega t + (k-1) pi + (j-1) delta)) at ``omega`` [rad/s]; gait 1 is omega = 0.5."""
+def wave_theta(
+    policy: PeriodicPolicy,
+    omega: float,
+    delta: float = math.pi / 8,
+    actuator_phase: float = math.pi,
+) -> np.ndarray:
+    """The parameters of SPEC 5's wave (A = offset = 1.5 bar: u = sin(omega t + (k-1)
+    actuator_phase + (j-1) delta)) at ``omega`` [rad/s]: the paper's serpentine wave with the
+    default actuator phase pi (gait 1 is omega = 0.5), an extension wave with 0."""
     theta = np.zeros(policy.size)
     n = policy.n
     i = np.arange(n)
-    phase = (i % 2) * math.pi + (i // 2) * delta
+    phase = (i % 2) * actuator_phase + (i // 2) * delta
     theta[n : 2 * n] = np.cos(phase)  # sin(w t + phi) = sin(w t) cos(phi) + cos(w t) sin(phi)
     theta[2 * n : 3 * n] = np.sin(phase)
     theta[-1] = math.log(omega / W0)

@@ -35,7 +35,10 @@ def curve_figure(result: TrainResult, baselines: dict[str, float]):
     ax.set_xlabel("ARS iteration")
     ax.set_ylabel("return / maximum return")
     c = result.config
-    ax.set_title(f"{c.task}: the {c.law} law, {c.water} water")
+    medium = (
+        f"the ground law, {c.ground} ground" if c.crawls else f"the {c.law} law, {c.water} water"
+    )
+    ax.set_title(f"{c.task}: {medium}")
     ax.legend(fontsize=8)
     fig.tight_layout()
     return fig

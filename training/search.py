@@ -31,6 +31,9 @@ from custom_model.params import check_range
 from .policy import PeriodicPolicy, wave_theta
 
 CHECKPOINT = "checkpoint.json"
+SWIM_TASKS = ("swim", "swim_to_target")  # on water: the law and the water choose it
+CRAWL_TASKS = ("crawl", "crawl_to_target")  # on dry ground: the ground chooses it
+TASKS = SWIM_TASKS + CRAWL_TASKS
 
 
 @dataclass(frozen=True)
@@ -38,9 +41,12 @@ class TrainConfig:
     """What is learned and how.
 
     Attributes:
-        task: "swim" or "swim_to_target".
-        law: the water law (``WaterParams.model``: "points", "volume").
+        task: "swim", "swim_to_target" (on water), "crawl" or "crawl_to_target" (on dry
+            ground).
+        law: the water law of the swim tasks (``WaterParams.model``: "points", "volume").
         water: how MuJoCo executes it (``MjcfOptions.water``: "law", "native").
+        ground: how MuJoCo executes the crawl tasks' ground law (``MjcfOptions.ground``:
+            "law", "native").
         time_limit: episode length [s].
         iterations: ARS iterations.
         directions: perturbations per iteration (2 episodes each).
@@ -53,6 +59,7 @@ class TrainConfig:
     task: str = "swim"
     law: str = "points"
     water: str = "law"
+    ground: str = "law"
     time_limit: float = 10.0
     iterations: int = 20
     directions: int = 4
@@ -63,14 +70,26 @@ class TrainConfig:
 
     def __post_init__(self) -> None:
         o = "TrainConfig"
-        if self.task not in ("swim", "swim_to_target"):
-            raise ValueError(
-                f"TrainConfig.task must be 'swim' or 'swim_to_target', got {self.task!r}"
-            )
+        if self.task not in TASKS:
+            raise ValueError(f"TrainConfig.task must be one of {TASKS}, got {self.task!r}")
         if self.law not in ("points", "volume"):
             raise ValueError(f"TrainConfig.law must be 'points' or 'volume', got {self.law!r}")
         if self.water not in ("law", "native"):
             raise ValueError(f"TrainConfig.water must be 'law' or 'native', got {self.water!r}")
+        if self.ground not in ("law", "native"):
+            raise ValueError(f"TrainConfig.ground must be 'law' or 'native', got {self.ground!r}")
+        # A field the task would ignore is an error (the defaults aside).
+        if self.crawls and (self.law, self.water) != ("points", "law"):
+            raise ValueError(
+                f"TrainConfig.task={self.task!r} crawls on dry ground: TrainConfig.law and "
+                f"TrainConfig.water choose a water (got {self.law!r}, {self.water!r}); "
+                "TrainConfig.ground chooses the ground"
+            )
+        if not self.crawls and self.ground != "law":
+            raise ValueError(
+                f"TrainConfig.task={self.task!r} swims: TrainConfig.ground={self.ground!r} "
+                "chooses the crawl tasks' ground"
+            )
         check_range(o, "time_limit", self.time_limit, 0.0, 1e4, low_open=True)
         check_range(o, "iterations", self.iterations, 1, 100000, integer=True)
         check_range(o, "directions", self.directions, 1, 1000, integer=True)
@@ -79,16 +98,20 @@ class TrainConfig:
         check_range(o, "lr", self.lr, 0.0, 100.0, low_open=True)
         check_range(o, "seed", self.seed, 0, 2**31 - 1, integer=True)
 
+    @property
+    def crawls(self) -> bool:
+        """Whether the task is a crawl task (on dry ground)."""
+        return self.task in CRAWL_TASKS
+
     def make_env(self):
         """The dm_control environment of the task (its random state reseeded per episode)."""
         from softsnake_mj import suite
 
-        kwargs = {
-            "law": self.law,
-            "water": self.water,
-            "time_limit": self.time_limit,
-            "random": self.seed,
-        }
+        kwargs = {"time_limit": self.time_limit, "random": self.seed}
+        if self.crawls:
+            kwargs["ground"] = self.ground
+        else:
+            kwargs |= {"law": self.law, "water": self.water}
         return suite.load("soft_snake", self.task, task_kwargs=kwargs)
 
 
@@ -258,18 +281,32 @@ class _Bar:
             self.bar.close()
 
 
+def baseline_waves(config: TrainConfig) -> dict[str, tuple[float, float, float]]:
+    """The waves :func:`baselines` runs, name -> (omega [rad/s], delta [rad], actuator phase
+    [rad]): the paper's gait 1 and, swimming, its wave at omega = 2 rad/s (the points law's
+    target-speed gait); crawling, the paper's gait 2 and the ground's target wave
+    (``softsnake_mj.suite.soft_snake.CRAWL_TARGET_GAITS``)."""
+    waves = {"gait 1": (0.5, math.pi / 8, math.pi)}
+    if not config.crawls:
+        return waves | {"gait 1 wave at omega 2": (2.0, math.pi / 8, math.pi)}
+    from softsnake_mj.suite.soft_snake import CRAWL_TARGET_GAITS
+
+    return waves | {
+        "gait 2": (0.5, math.pi / 3, math.pi),
+        "the ground's target wave": CRAWL_TARGET_GAITS[config.ground],
+    }
+
+
 def baselines(config: TrainConfig) -> dict[str, float]:
-    """Return fractions on the evaluation seed of: uniformly random actions (seeded), the
-    paper's gait 1 and the same wave at omega = 2 rad/s (the task's target-speed gait)."""
+    """Return fractions on the evaluation seed of uniformly random actions (seeded) and of the
+    waves of :func:`baseline_waves`."""
     env = config.make_env()
     policy = PeriodicPolicy(env.task.params.n_actuators)
     rng = np.random.default_rng(config.seed)
-    out = {
-        "random actions": run_episode(env, lambda t, o: rng.uniform(-1, 1, policy.n), config.seed)[
-            0
-        ]
-    }
-    for name, omega in (("gait 1", 0.5), ("gait 1 wave at omega 2", 2.0)):
-        out[name] = evaluate(env, policy, wave_theta(policy, omega), config.seed)[0]
+    random_actions = run_episode(env, lambda t, o: rng.uniform(-1, 1, policy.n), config.seed)
+    out = {"random actions": random_actions[0]}
+    for name, (omega, delta, phase) in baseline_waves(config).items():
+        theta = wave_theta(policy, omega, delta, phase)
+        out[name] = evaluate(env, policy, theta, config.seed)[0]
     env.close()
     return out

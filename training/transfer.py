@@ -3,9 +3,11 @@
 The MuJoCo episode records the commanded pressures of every control step (held for the step,
 as the suite applies them). The reference model then runs ``Gait.from_function`` of that
 sequence (the same zero-order hold) with the same robot, pressure lag and initial pressures,
-from the same start turned by the same heading, so the two backends see the same input and
-any difference is the models' (their water laws, the chain's discretisation). The report shows
-both speeds (along the episode's direction and overall) and both CoM paths.
+from the same start turned by the same heading (afloat, or at rest on the same ground for the
+crawl tasks: the suite's ``start_scenario``), so the two backends see the same input and any
+difference is the models' (their water or ground laws, the chain's discretisation). A policy
+learnt on the native ground replays on the reference's ground law, the one it has. The report
+shows both speeds (along the episode's direction and overall) and both CoM paths.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from custom_model.gaits import GAIT1, Gait
-from custom_model.scenarios import Scenario, gait_scenario
+from custom_model.gaits import Gait
+from custom_model.scenarios import Scenario
 from custom_model.trajectory import Trajectory
 
 from .policy import PeriodicPolicy
@@ -83,11 +85,14 @@ def held(times: np.ndarray, commands: np.ndarray, step: float):
 
 
 def reference_scenario(env, record: dict, heading: float) -> Scenario:
-    """The reference scenario replaying ``record``'s commands from the task's start."""
+    """The reference scenario replaying ``record``'s commands from the task's start (afloat,
+    or on the task's ground)."""
+    from softsnake_mj.suite.soft_snake import start_scenario
+
     task = env.task
     params = task.params
     water = env.physics.config.water
-    start = gait_scenario("start", GAIT1, params, water, 1.0)
+    start = start_scenario(params, water, task.ground)
     q0 = np.asarray(start.q0, float)
     q0[3] += heading  # the episode's heading (about the vertical through the tail)
     step = record["control_timestep"]
@@ -102,6 +107,7 @@ def reference_scenario(env, record: dict, heading: float) -> Scenario:
         tuple(q0),
         output_rate=1.0 / step,
         p0=tuple(start.initial_pressures),
+        ground=task.ground,
     )
 
 

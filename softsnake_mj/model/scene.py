@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from custom_model.params import GroundParams, WaterParams
 
-from .native_ground import TUBE_BITS
+from .native_ground import GROUND_GEOM, ground_contacts
 from .xmlfmt import vec
 
 LIGHT_NAME = "sun"
@@ -50,22 +50,22 @@ def water_surface(world: ET.Element, water: WaterParams, group: str) -> ET.Eleme
     return surface
 
 
-def ground_floor(world: ET.Element, asset: ET.Element, ground: GroundParams, collide: bool) -> None:
-    """The ground plane at ``ground_z``, drawn as a carpet (a woven texture of random marks):
-    visual only where the ground law acts at every step, a colliding plane for MuJoCo's native
-    contacts (``collide``: its conaffinity the tube spheres' contype,
-    ``softsnake_mj.model.native_ground.TUBE_BITS``)."""
+def ground_floor(world: ET.Element, asset: ET.Element, ground: GroundParams) -> None:
+    """The ground plane at ``ground_z``, drawn as a carpet (a woven texture of random marks).
+    It collides with nothing on its own: where MuJoCo's native contacts act, the explicit
+    pairs of :func:`softsnake_mj.model.native_ground.ground_contacts` touch it with the tubes;
+    where the ground law acts at every step it is visual only."""
     ET.SubElement(
         asset, "texture", name="carpet", type="2d", builtin="flat", width="512", height="512",
         rgb1="0.55 0.36 0.27", rgb2="0.47 0.3 0.22", mark="random", random="0.35",
         markrgb="0.36 0.22 0.16",
     )  # fmt: skip
     ET.SubElement(asset, "material", name="carpet", texture="carpet", texrepeat="12 12")
-    floor = ET.SubElement(world, "geom", name="ground", type="plane", size="5 5 0.1")
+    floor = ET.SubElement(world, "geom", name=GROUND_GEOM, type="plane", size="5 5 0.1")
     floor.set("pos", vec(0, 0, ground.ground_z))
     floor.set("material", "carpet")
     floor.set("contype", "0")
-    floor.set("conaffinity", str(TUBE_BITS) if collide else "0")
+    floor.set("conaffinity", "0")
 
 
 def scene_tree(
@@ -84,7 +84,11 @@ def scene_tree(
         mode: the acting water (:func:`softsnake_mj.water.acting_water`).
         style: the look (default :class:`SceneStyle`).
         ground: the ground, drawn as a carpet at its height (None: none);
-            ``ground_mode`` its acting mode (``acting_ground``: "native" collides).
+            ``ground_mode`` its acting mode (``acting_ground``: "native" adds MuJoCo's
+            contacts of the robot's tubes with it, which needs the robot's tree).
+
+    Raises:
+        ValueError: the native ground with a robot given by its file name.
     """
     style = style or SceneStyle()
     if isinstance(robot, str):
@@ -103,7 +107,14 @@ def scene_tree(
     if ground is None or water.model != "none":  # dry land shows the carpet alone
         water_surface(world, water, style.surface_group)
     if ground is not None:
-        ground_floor(world, asset, ground, collide=ground_mode == "native")
+        ground_floor(world, asset, ground)
+        if ground_mode == "native":
+            if isinstance(robot, str):
+                raise ValueError(
+                    "ground_mode='native' calibrates its contacts on the robot's tree; "
+                    f"got the robot file name {robot!r}"
+                )
+            ground_contacts(root, robot, ground)
     prefix = style.camera_prefix
     ET.SubElement(
         world, "camera", name=f"{prefix}side", pos="0.22 -1.2 0.45", xyaxes="1 0 0 0 0.35 1"

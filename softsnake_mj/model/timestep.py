@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Callable
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -20,6 +21,7 @@ from ..law.tables import MAX_DAMPING_STEP
 from ..options import MjcfOptions
 from ..water.coefficients import water_coefficients
 from ..water.mode import acting_ground, acting_water
+from . import native_ground
 from .assemble import probe_model
 from .coordinates import floating_qpos
 from .geometry import chain_geometry
@@ -27,6 +29,10 @@ from .geometry import chain_geometry
 RELAXATION_STEPS = 10  # steps per actuator relaxation time eta / K, at least
 SAFETY = 0.5  # fraction of the linear stability limit used as the step (nonlinear margin)
 SAFETY_NATIVE = 0.8  # the same for the native water (softer impact, see derive_timestep)
+# The same for the native ground's contact modes (the body's roll, heave and pitch on its tubes,
+# linear and damped; measured margins in docs/native-ground.md, "Step"); the chain's own modes
+# keep SAFETY.
+SAFETY_NATIVE_GROUND = 0.8
 STEP_RANGE = (1e-6, 0.05)  # s, where the limit is searched
 
 
@@ -143,14 +149,19 @@ def _ground_support(
     params: SnakeParams,
     ground: GroundParams | None,
     options: MjcfOptions,
-) -> tuple[np.ndarray, np.ndarray]:
-    """The ground law's normal stiffness and damping in qvel space (nv, nv): k_g / 2 and
-    c_g / 2 per length on each tube (at +- r along each link's x) over each link's share of
-    the body; zero where no ground law acts (MuJoCo's native contacts are its constraint
-    solver's, implicit)."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The ground's stiffness, damping and added mass in qvel space (nv, nv) of a body resting
+    on it. The ground law: k_g / 2 and c_g / 2 per length on each tube (at +- r along each
+    link's x) over each link's share of the body, an external force. MuJoCo's native contacts
+    (:func:`_native_ground_support`): the same spring and damper, their friction's slip slopes,
+    and the added masses through which MuJoCo's solver holds them. Zero without a ground."""
     nv = model.nv
-    if acting_ground(ground, options) != "law":
-        return np.zeros((nv, nv)), np.zeros((nv, nv))
+    mode = acting_ground(ground, options)
+    if mode == "native":
+        return _native_ground_support(model, data, ground)
+    zero = np.zeros((nv, nv))
+    if mode != "law":
+        return zero, zero.copy(), zero.copy()
     geo = chain_geometry(params, WaterParams(), options.links_per_module)
     share = np.full(geo.nb, 2 * geo.h)
     share[[0, -1]] = geo.h
@@ -166,9 +177,49 @@ def _ground_support(
             rows.append(jacp[2].copy())
             weights.append(0.5 * share[k])
     jz, w = np.array(rows), np.array(weights)
-    return jz.T @ ((ground.stiffness * w)[:, None] * jz), jz.T @ (
-        (ground.damping * w)[:, None] * jz
+    return (
+        jz.T @ ((ground.stiffness * w)[:, None] * jz),
+        jz.T @ ((ground.damping * w)[:, None] * jz),
+        zero,
     )
+
+
+def _native_ground_support(
+    model: mujoco.MjModel, data: mujoco.MjData, ground: GroundParams
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """MuJoCo's native ground contacts linearised on the straight body, every contact pressing
+    (``softsnake_mj.model.native_ground``): on each contact row (the normal, across and along
+    the tube) its force (a_ref - a_1) / R is the spring K d / R and damper B / R, explicit
+    (a_ref is evaluated at the step's start), and the added mass 1 / R, which the constraint
+    solver holds implicitly with the mass matrix: it enters M. Rows at the capsules' end-sphere
+    bottoms, the pairs' own parameters (:func:`native_ground.capsule_calibrations`)."""
+    nv = model.nv
+    names = native_ground.capsule_names(
+        native_ground.link_count(model), native_ground.capsule_count(model)
+    )
+    cals = native_ground.capsule_calibrations(model, ground)
+    up = np.array([0.0, 0.0, 1.0])
+    jacp = np.zeros((3, nv))
+    stiff, damp, mass = (np.zeros((nv, nv)) for _ in range(3))
+    for name, cal in zip(names, cals, strict=True):
+        g = model.geom(name).id
+        axis = data.geom_xmat[g].reshape(3, 3)[:, 2]  # across the body, +r to -r
+        across = axis - axis[2] * up
+        across /= np.linalg.norm(across)
+        along = np.cross(up, across)
+        damping = (cal.damping, *cal.slip_damping)
+        added = (cal.normal_mass, *cal.tangent_mass)
+        for side in (-1.0, 1.0):
+            point = data.geom_xpos[g] + side * model.geom_size[g, 1] * axis
+            point[2] -= model.geom_size[g, 0]
+            mujoco.mj_jac(model, data, jacp, None, point, int(model.geom_bodyid[g]))
+            rows = (jacp[2].copy(), across @ jacp, along @ jacp)
+            for row, c, m in zip(rows, damping, added, strict=True):
+                outer = np.outer(row, row)
+                damp += c * outer
+                mass += m * outer
+            stiff += cal.stiffness * np.outer(rows[0], rows[0])
+    return stiff, damp, mass
 
 
 def ground_rate(params: SnakeParams, ground: GroundParams) -> float:
@@ -220,7 +271,8 @@ def _split_terms(
         d_i = d_i + np.diag(model.dof_damping)
     k_i, k_e = (k_t, zero.copy()) if implicit_k else (zero.copy(), k_t.copy())
     k_s, d_s = _support(model, data, params, water, options)
-    k_g, d_g = _ground_support(model, data, params, ground, options)
+    k_g, d_g, m_g = _ground_support(model, data, params, ground, options)
+    mass += m_g  # the native contacts' added mass (zero under the ground law)
     k_e, d_e = k_e + k_g, d_e + d_g  # the ground law: an external force, explicit
     # The points law is an external force: explicit everywhere. The native support's
     # actuators enter the implicit integrators' velocity derivatives (their damping) and,
@@ -321,15 +373,20 @@ def derive_timestep(
     the same steps as ``simulate``), rounded down to a divisor of 1/30 s so that the paper's
     30 Hz outputs fall on steps; where the ground law acts at every step, at most
     MAX_DAMPING_STEP over :func:`ground_rate` (its friction sticks a resting body, a damper
-    of rate mu g / v_s). Only the acting laws' fields are read.
+    of rate mu g / v_s); with MuJoCo's native ground contacts, SAFETY of the chain's own limit
+    and at most SAFETY_NATIVE_GROUND of the limit with the contacts (the explicit spring,
+    damper and slip slopes that MuJoCo's solver holds with their added masses,
+    :func:`_native_ground_support`). Only the acting laws' fields are read.
 
     Cached per (params, water, options): the linearisation and its bisection cost about as
     much as a short run, and sweeps, envelopes and tests build the same model many times."""
     model = probe_model(params, water, options, 1e-3, ground)
     mode = acting_water(water, options)
-    step = (SAFETY_NATIVE if mode == "native" else SAFETY) * stability_limit(
-        model, params, water, options, ground
-    )
+    safety = SAFETY_NATIVE if mode == "native" else SAFETY
+    step = safety * stability_limit(model, params, water, options, ground)
+    if acting_ground(ground, options) == "native":
+        chain = stability_limit(model, params, water, replace(options, ground=None))
+        step = min(safety * chain, step * SAFETY_NATIVE_GROUND / safety)
     if params.damping > 0.0:
         step = min(step, params.damping / params.stiffness / RELAXATION_STEPS)
     if mode == "law" and water.model == "points" and water.support_damping > 0.0:

@@ -1,4 +1,5 @@
-"""The ``soft_snake`` domain: the pneumatic snake swimming on water as dm_control tasks.
+"""The ``soft_snake`` domain: the pneumatic snake swimming on water, or crawling on dry ground,
+as dm_control tasks.
 
 Tasks (``TASKS``; derivations and measured figures in ``docs/suite.md``):
     swim: swim along a direction d drawn per episode and observed by the policy. Reward: the
@@ -10,6 +11,10 @@ Tasks (``TASKS``; derivations and measured figures in ``docs/suite.md``):
         ``target_distance`` from the initial head in any direction. Reward: 1 within the disc,
         elsewhere the averaged speed of approach (the CoM-to-target distance's decrease) in
         body lengths per second through the same tolerance; times the pressure-rate factor.
+    crawl, crawl_to_target: the same two tasks on dry land (``WaterParams(model="none")``) on
+        a ground (SPEC 4d, ``GroundParams``; ``ground`` "law", the ground law inside every
+        physics step, or "native", MuJoCo's contacts approximating it), started at rest on
+        it, the target disc on the ground; the same rewards with the ground's target speed.
 
 Why these rewards (measured, ``docs/suite.md``): an instantaneous speed, clipped at 0, pays
 any wiggle (a uniformly random policy earns 60 % of such a ``swim``'s maximum); averaged,
@@ -21,7 +26,10 @@ wave of SPEC 5 (1.5 +- 1.5 bar, omega <= 1 / tau = 5 rad/s, the valves' corner f
 water with the default lag. The waters differ by a factor 30 (5.6 mm/s on "points" and "native",
 168 mm/s on "volume", whose light skin friction C_t = 0.02 lets a body slide along its axis): one
 target for all saturated the volume water's reward at 5 % of what its gaits reach, and a random
-policy's rectified jitter of the averaged speed earned 13-19 % of the maximum there.
+policy's rectified jitter of the averaged speed earned 13-19 % of the maximum there. On the
+ground the same sweep, serpentine and extension waves (``Gait.actuator_phase`` pi and 0), sets
+the crawl tasks' targets per ground: the ground law's fastest wave crawls 57.9 mm/s
+(serpentine, omega = 5 rad/s, delta = pi/3; the best extension wave 11.8 mm/s).
 
 Pressure dynamics: the tasks run with the actuator lag of SPEC 4c,
 ``pressure_time_constant`` = DEFAULT_PRESSURE_TIME_CONSTANT (0.2 s) unless told otherwise:
@@ -38,12 +46,17 @@ hinges [rad], the free joint excluded), ``pressures`` the actual (lagging) actua
 [bar], ``direction`` (cos, sin) of the task direction (swim: d; swim_to_target: CoM to target)
 from the body's heading (tail to head, horizontal), ``com_velocity`` [m/s] in the task frame
 (x along the direction, y left, z up), ``mean_velocity`` the averaged speed the reward reads
-[body lengths/s] and, for swim_to_target, ``to_target`` [m] in the head frame.
+[body lengths/s] and, for the *_to_target tasks, ``to_target`` [m] in the head frame. The crawl
+tasks add ``normal_force``, the ground's normal force on each module [N] (n,): which modules
+bear weight and so can push on the ground (friction is at most mu N), which the joints do not
+show; the law's contacts are sampled for it once per control step (cheap beside the 37
+physics steps; ``docs/suite.md``).
 
-Initial state: the floating equilibrium at the mean pressure of the paper's gaits (1.5 bar on
-every actuator, straight and at rest), turned about the vertical by a heading drawn uniformly
-from [-pi, pi]; swim's d is that heading plus an offset uniform in [-heading_range,
-heading_range]; the commanded and actual pressures start at the mean. Control step 1/30 s =
+Initial state: the floating equilibrium (on the ground: the rest on it) at the mean pressure of
+the paper's gaits (1.5 bar on every actuator, straight and at rest, :func:`start_scenario`),
+turned about the vertical by a heading drawn uniformly from [-pi, pi]; swim's (crawl's) d is
+that heading plus an offset uniform in [-heading_range, heading_range]; the commanded and
+actual pressures start at the mean. Control step 1/30 s =
 round((1/30) / dt) physics steps; episodes last round(time_limit / control step) steps.
 """
 
@@ -51,6 +64,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import functools
 import math
 import warnings
 
@@ -58,9 +72,10 @@ import numpy as np
 from dm_control.rl import control
 from dm_control.suite import base
 
+from custom_model import scenarios
 from custom_model.gaits import GAIT1
-from custom_model.params import SnakeParams, WaterParams, check_range
-from custom_model.scenarios import gait_scenario
+from custom_model.params import GroundParams, SnakeParams, WaterParams, check_range
+from custom_model.scenarios import Scenario, gait_scenario
 
 from ..model import qpos_from_reference
 from ..model.controls import pressure_count
@@ -82,25 +97,38 @@ DOMAIN_NAME = "soft_snake"
 CONTROL_TIMESTEP = 1.0 / 30.0  # s, the paper's 30 Hz
 DEFAULT_TIME_LIMIT = 30.0  # s, as the suite's swimmer
 DEFAULT_PRESSURE_TIME_CONSTANT = 0.2  # s, valve + tubing lag of the actuators (docstring)
-# body lengths/s (n L0 = 0.45 m) per (law, water): the fastest serpentine wave's steady speed
-# at the default lag and MjcfOptions(), rounded down (docs/suite.md, "Target speeds"): the
-# points law's omega = 2 rad/s, delta = pi/8 wave's 5.6 mm/s (native 5.8 mm/s: the same
-# target, its approximation); the volume law's omega = 5 rad/s, delta = pi/2 wave's 168 mm/s
-# (native 144 mm/s).
+# The crawl tasks' "law" in TARGET_SPEEDS: SPEC 4d's ground law on dry land, beside the waters'.
+GROUND_LAW = "ground"
+# body lengths/s (n L0 = 0.45 m): the fastest wave's steady speed at the default lag and
+# MjcfOptions(), rounded down (docs/suite.md, "Target speeds"). Swimming, per (law, water):
+# the points law's omega = 2 rad/s, delta = pi/8 serpentine wave's 5.6 mm/s (native 5.8 mm/s:
+# the same target, its approximation); the volume law's omega = 5 rad/s, delta = pi/2 wave's
+# 168 mm/s (native 144 mm/s). Crawling on dry land, per (GROUND_LAW, ground), ground the
+# MjcfOptions.ground executing the law: the ground law's omega = 5 rad/s, delta = pi/3
+# serpentine wave's 57.9 mm/s; the native ground's omega = 5 rad/s, delta = pi/2 serpentine
+# wave's 72.8 mm/s (docs/suite.md, "Crawling on the ground").
 TARGET_SPEEDS = {
     ("points", "law"): 0.012,
     ("points", "native"): 0.012,
     ("volume", "law"): 0.37,
     ("volume", "native"): 0.32,
+    (GROUND_LAW, "law"): 0.12,
+    (GROUND_LAW, "native"): 0.16,
 }
-# (omega [rad/s], delta [rad]) of the wave each law's target is measured from (tests replay it).
+# (omega [rad/s], delta [rad]) of the serpentine wave each law's target is measured from (tests
+# replay it); the crawl tasks' per ground as (omega, delta, actuator phase [rad]) (SPEC 5's
+# Gait.actuator_phase: pi bends, 0 extends).
 TARGET_GAITS = {"points": (2.0, math.pi / 8), "volume": (5.0, math.pi / 2)}
+CRAWL_TARGET_GAITS = {"law": (5.0, math.pi / 3, math.pi), "native": (5.0, math.pi / 2, math.pi)}
 DEFAULT_TARGET_SPEED = TARGET_SPEEDS[("points", "law")]  # body lengths/s
 SPEED_AVERAGING_TIME = 1.0  # s, time constant of the averaged speed the rewards read
 DEFAULT_HEADING_RANGE = math.pi / 6  # rad, swim's direction offset from the initial heading
 DEFAULT_TARGET_DISTANCE = (0.1, 0.3)  # m from the initial head
+DEFAULT_CRAWL_TARGET_DISTANCE = (0.5, 1.5)  # m from the initial head (crawl_to_target)
 LAWS = ("points", "volume")  # WaterParams.model values the tasks swim in
 WATERS = ("law", "native")  # MjcfOptions.water
+GROUNDS = ("law", "native")  # MjcfOptions.ground: how the crawl tasks execute the ground law
+DRY = WaterParams(model="none")  # the crawl tasks' water: none (dry land)
 # Deprecated single words: water="points" or "volume" named the law executed at every step.
 WATER_ALIASES = {"points": ("points", "law"), "volume": ("volume", "law")}
 
@@ -110,6 +138,20 @@ def start_qpos(physics: SnakePhysics, q: np.ndarray) -> np.ndarray:
     give it (links per module, ``MjcfOptions.actuation`` and ``root``)."""
     o = physics.config.options
     return qpos_from_reference(q, physics.config.params, o.links_per_module, o.actuation, o.root)
+
+
+@functools.lru_cache(maxsize=32)  # a pure function of frozen inputs; a statics solve each
+def start_scenario(
+    params: SnakeParams, water: WaterParams, ground: GroundParams | None = None
+) -> Scenario:
+    """The reference scenario whose q0 and P(0) every episode starts from (before its heading):
+    straight and at rest under the gaits' mean pressure (1.5 bar), afloat
+    (``scenarios.gait_scenario``, the paper's gait studies' start) or, with a ``ground``, on it
+    (``scenarios.crawl``, ``statics.rest_equilibrium``). The suite's tasks and the reference
+    replay of a learned policy (``training.transfer``) share it."""
+    if ground is None:
+        return gait_scenario("start", GAIT1, params, water, 1.0)
+    return scenarios.crawl(GAIT1, params, ground, water, 1.0, name="start")
 
 
 def target_speed_for(law: str, water: str, target_speed: float | None = None) -> float:
@@ -137,7 +179,9 @@ class SoftSnakeTask(base.Task):
     """Shared by both tasks: initial state, actions, the averaged speed, the observations.
 
     Subclasses give :meth:`direction` (the world angle the task rewards motion along) and
-    :meth:`progress` (the displacement that counts, per control step) [m].
+    :meth:`progress` (the displacement that counts, per control step) [m]. With a ``ground``
+    (the crawl tasks) the episode starts at rest on it and the observations add the ground's
+    normal force per module.
     """
 
     def __init__(
@@ -147,14 +191,16 @@ class SoftSnakeTask(base.Task):
         target_speed: float,
         action_units: str = "normalized",
         random=None,
+        ground: GroundParams | None = None,
     ) -> None:
         check_range(type(self).__name__, "target_speed", target_speed, 0.0, 10.0, low_open=True)
         super().__init__(random=random)
         self._params = params
+        self.ground = ground
         self.target_speed = float(target_speed)
         self.actions = PressureMap(params.n_actuators, params.max_pressure, action_units)
         # The same start as the paper's gait studies (statics of the reference model).
-        start = gait_scenario("start", GAIT1, params, water, 1.0)
+        start = start_scenario(params, water, ground)
         self._q0 = start.q0_array
         self._p0 = start.initial_pressures
         self.body_length = params.n_modules * params.rest_length  # m, unactuated
@@ -244,6 +290,8 @@ class SoftSnakeTask(base.Task):
         obs["direction"] = direction_observation(angle, self.body_heading(physics))
         obs["com_velocity"] = in_task_frame(angle, physics.com_velocity())
         obs["mean_velocity"] = np.array([self.mean_speed])
+        if self.ground is not None:
+            obs["normal_force"] = physics.module_normal_forces()
         return obs
 
     def get_reward(self, physics: SnakePhysics) -> float:
@@ -253,9 +301,11 @@ class SoftSnakeTask(base.Task):
 class Swim(SoftSnakeTask):
     """Swim along the episode's direction d (observed) as fast as ``target_speed`` [BL/s]."""
 
-    def __init__(self, params, water, heading_range, target_speed, action_units, random=None):
-        check_range("Swim", "heading_range", heading_range, 0.0, math.pi)
-        super().__init__(params, water, target_speed, action_units, random=random)
+    def __init__(
+        self, params, water, heading_range, target_speed, action_units, random=None, ground=None
+    ):
+        check_range(type(self).__name__, "heading_range", heading_range, 0.0, math.pi)
+        super().__init__(params, water, target_speed, action_units, random=random, ground=ground)
         self.heading_range = float(heading_range)
         self.goal = 0.0  # rad, the world direction d
 
@@ -273,11 +323,14 @@ class Swim(SoftSnakeTask):
 class SwimToTarget(SoftSnakeTask):
     """Bring the head into the target disc (radius ``TARGET_RADIUS``) on the water."""
 
-    def __init__(self, params, water, target_distance, target_speed, action_units, random=None):
+    def __init__(
+        self, params, water, target_distance, target_speed, action_units, random=None, ground=None
+    ):
         lo, hi = (float(v) for v in target_distance)
-        check_range("SwimToTarget", "target_distance[0]", lo, TARGET_RADIUS, 10.0)
-        check_range("SwimToTarget", "target_distance[1]", hi, lo, 10.0)
-        super().__init__(params, water, target_speed, action_units, random=random)
+        name = type(self).__name__
+        check_range(name, "target_distance[0]", lo, TARGET_RADIUS, 10.0)
+        check_range(name, "target_distance[1]", hi, lo, 10.0)
+        super().__init__(params, water, target_speed, action_units, random=random, ground=ground)
         self.target_distance = (lo, hi)
         self._target = np.zeros(2)
 
@@ -296,7 +349,7 @@ class SwimToTarget(SoftSnakeTask):
 
     @staticmethod
     def target(physics: SnakePhysics) -> np.ndarray:
-        """Centre of the target disc (3,) [m], on the water surface."""
+        """Centre of the target disc (3,) [m], on the water surface (dry: on the ground)."""
         return physics.named.data.mocap_pos["target"].copy()
 
     def to_target(self, physics: SnakePhysics) -> np.ndarray:
@@ -305,7 +358,7 @@ class SwimToTarget(SoftSnakeTask):
         return rot.T @ (self.target(physics) - head)
 
     def target_distance_now(self, physics: SnakePhysics) -> float:
-        """Horizontal head-to-target distance [m] (the target lies on the water)."""
+        """Horizontal head-to-target distance [m] (the target lies on the water or ground)."""
         head, _ = physics.head_frame()
         return float(np.hypot(*(self.target(physics)[:2] - head[:2])))
 
@@ -326,6 +379,27 @@ class SwimToTarget(SoftSnakeTask):
         if self.target_distance_now(physics) <= TARGET_RADIUS:
             return self._rate
         return super().get_reward(physics)
+
+
+class Crawl(Swim):
+    """Crawl on the ground along the episode's direction d (observed) as fast as
+    ``target_speed`` [BL/s]: :class:`Swim` on dry land (``DRY``), started at rest on
+    ``ground``."""
+
+    def __init__(self, params, ground, heading_range, target_speed, action_units, random=None):
+        super().__init__(
+            params, DRY, heading_range, target_speed, action_units, random=random, ground=ground
+        )
+
+
+class CrawlToTarget(SwimToTarget):
+    """Bring the head into the target disc (radius ``TARGET_RADIUS``) on the ground:
+    :class:`SwimToTarget` on dry land (``DRY``), started at rest on ``ground``."""
+
+    def __init__(self, params, ground, target_distance, target_speed, action_units, random=None):
+        super().__init__(
+            params, DRY, target_distance, target_speed, action_units, random=random, ground=ground
+        )
 
 
 def _environment(
@@ -375,6 +449,13 @@ def law_and_water(law: str, water: str) -> tuple[str, str]:
     return law, water
 
 
+def _lagged(params: SnakeParams | None, pressure_time_constant: float) -> SnakeParams:
+    """``params`` (default ``SnakeParams()``) with the task's pressure lag [s]."""
+    params = params or SnakeParams()
+    check_range("soft_snake", "pressure_time_constant", pressure_time_constant, 0.0, 100.0)
+    return dataclasses.replace(params, pressure_time_constant=float(pressure_time_constant))
+
+
 def configure(
     law: str,
     water: str,
@@ -397,9 +478,7 @@ def configure(
         ValueError: ``water_params`` of another law than ``law``, or ``mjcf_options`` of
             another water than ``water`` (both fields named).
     """
-    params = params or SnakeParams()
-    check_range("soft_snake", "pressure_time_constant", pressure_time_constant, 0.0, 100.0)
-    params = dataclasses.replace(params, pressure_time_constant=float(pressure_time_constant))
+    params = _lagged(params, pressure_time_constant)
     if water_params is None:
         water_params = WaterParams(model=law)
     elif water_params.model != law:
@@ -416,6 +495,46 @@ def configure(
         base = dataclasses.replace(base, links_per_module=links_per_module)
     physics = SnakePhysics.build(params, water_params, base, target=target)
     return params, water_params, physics
+
+
+def configure_ground(
+    ground: str,
+    links_per_module: int | None,
+    params: SnakeParams | None,
+    ground_params: GroundParams | None,
+    pressure_time_constant: float,
+    target: bool,
+    mjcf_options: MjcfOptions | None = None,
+) -> tuple[SnakeParams, GroundParams, SnakePhysics]:
+    """The robot (with the task's pressure lag), the ground and the compiled physics of a
+    crawl task: dry land (``DRY``) with ``ground_params`` (default ``GroundParams()``).
+
+    ``ground`` is ``MjcfOptions.ground`` ("law": the ground law of SPEC 4d at every physics
+    step; "native": MuJoCo's soft contacts of the tubes approximating it);
+    ``mjcf_options`` gives every other field (its ``ground`` None or ``ground``), its
+    ``links_per_module`` replaced by the one given.
+
+    Raises:
+        ValueError: an unknown ground, ``mjcf_options`` of another ground, or of the native
+            water (there is no water to approximate; both fields named).
+    """
+    if ground not in GROUNDS:
+        raise ValueError(f"soft_snake ground must be one of {GROUNDS}, got {ground!r}")
+    params = _lagged(params, pressure_time_constant)
+    ground_params = ground_params or GroundParams()
+    if not isinstance(ground_params, GroundParams):
+        kind = type(ground_params).__name__
+        raise ValueError(f"soft_snake ground_params must be a GroundParams, got {kind}")
+    if mjcf_options is not None and mjcf_options.ground not in (None, ground):
+        raise ValueError(
+            f"soft_snake ground={ground!r} but mjcf_options has MjcfOptions.ground="
+            f"{mjcf_options.ground!r}"
+        )
+    base = dataclasses.replace(mjcf_options or MjcfOptions(), ground=ground)
+    if links_per_module is not None:
+        base = dataclasses.replace(base, links_per_module=links_per_module)
+    physics = SnakePhysics.build(params, DRY, base, ground=ground_params, target=target)
+    return params, ground_params, physics
 
 
 def swim(
@@ -475,4 +594,62 @@ def swim_to_target(
     return _environment(physics, task, time_limit, environment_kwargs)
 
 
-TASKS = {"swim": swim, "swim_to_target": swim_to_target}
+def crawl(
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    random=None,
+    ground: str = "law",
+    links_per_module: int | None = None,
+    target_speed: float | None = None,
+    heading_range: float = DEFAULT_HEADING_RANGE,
+    pressure_time_constant: float = DEFAULT_PRESSURE_TIME_CONSTANT,
+    action_units: str = "normalized",
+    params: SnakeParams | None = None,
+    ground_params: GroundParams | None = None,
+    environment_kwargs: dict | None = None,
+    mjcf_options: MjcfOptions | None = None,
+) -> control.Environment:
+    """The ``crawl`` task (module docstring): :func:`swim`'s task on dry land, started at rest
+    on the ground; ``ground`` ("law", "native") and ``ground_params`` as
+    :func:`configure_ground`; ``target_speed`` [body lengths/s] (None: the ground's,
+    ``TARGET_SPEEDS[(GROUND_LAW, ground)]``); the rest as :func:`swim`."""
+    params, ground_params, physics = configure_ground(
+        ground, links_per_module, params, ground_params, pressure_time_constant,
+        target=False, mjcf_options=mjcf_options,
+    )  # fmt: skip
+    speed = target_speed_for(GROUND_LAW, ground, target_speed)
+    task = Crawl(params, ground_params, heading_range, speed, action_units, random=random)
+    return _environment(physics, task, time_limit, environment_kwargs)
+
+
+def crawl_to_target(
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    random=None,
+    ground: str = "law",
+    links_per_module: int | None = None,
+    target_distance: tuple[float, float] = DEFAULT_CRAWL_TARGET_DISTANCE,
+    target_speed: float | None = None,
+    pressure_time_constant: float = DEFAULT_PRESSURE_TIME_CONSTANT,
+    action_units: str = "normalized",
+    params: SnakeParams | None = None,
+    ground_params: GroundParams | None = None,
+    environment_kwargs: dict | None = None,
+    mjcf_options: MjcfOptions | None = None,
+) -> control.Environment:
+    """The ``crawl_to_target`` task: :func:`swim_to_target`'s task on dry land, the target
+    disc on the ground ``target_distance`` [m] (default DEFAULT_CRAWL_TARGET_DISTANCE) from
+    the initial head; the rest as :func:`crawl`."""
+    params, ground_params, physics = configure_ground(
+        ground, links_per_module, params, ground_params, pressure_time_constant,
+        target=True, mjcf_options=mjcf_options,
+    )  # fmt: skip
+    speed = target_speed_for(GROUND_LAW, ground, target_speed)
+    task = CrawlToTarget(params, ground_params, target_distance, speed, action_units, random)
+    return _environment(physics, task, time_limit, environment_kwargs)
+
+
+TASKS = {
+    "swim": swim,
+    "swim_to_target": swim_to_target,
+    "crawl": crawl,
+    "crawl_to_target": crawl_to_target,
+}

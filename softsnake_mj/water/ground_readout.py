@@ -1,12 +1,16 @@
 """What MuJoCo's native ground contacts applied, as the Trajectory's contact fields.
 
-The native ground (``MjcfOptions.ground="native"``) puts, on every link, two spheres of the
-tubes' radius a on each tube (at +- r along the link's x, a quarter of the link's length from its
-node on either side: ``softsnake_mj.model.native_ground``); MuJoCo's soft contacts of those
-spheres with the ground plane carry the normal force and the friction. This readout gives each
-sphere's contact force (``mj_contactForce``, in world axes: the normal along +z, the friction in
-the plane) at its contact point, K = 4 nb contacts (spheres not touching: zero force, the
-sphere's lowest point).
+The native ground (``MjcfOptions.ground="native"``) puts on every link s capsules across its
+two tubes (``softsnake_mj.model.native_ground``); a capsule's contact pair with the ground
+plane makes up to two contacts, the lowest points of its end spheres on the tube axes. This
+readout gives each of the K = 2 s nb contacts in the law's order (slice-major, a capsule's
+contacts being a slice's: tail to head, the +r tube then the -r one) its force from
+``mj_contactForce`` in world axes (the normal along +z, the friction in the plane) and its
+point: the lowest point of its sphere, the law's p (penetration ground_z - p_z; MuJoCo applies
+the force half the penetration above it). A tube not touching has zero force.
+
+Each contact is counted once: MuJoCo's contact list holds every active contact once, and a
+capsule's two contacts are told apart by the side of its centre they lie on.
 """
 
 from __future__ import annotations
@@ -15,45 +19,66 @@ import mujoco
 import numpy as np
 
 from ..model.geometry import ChainGeometry
-from ..model.native_ground import sphere_names
+from ..model.native_ground import capsule_count, capsule_names
 
 
 class NativeGroundReadout:
-    """Per-sphere native ground contact forces of a compiled model.
+    """Per-contact native ground forces of a compiled model.
 
     Args:
-        model: the snake with the ``tube{k}_{side}{end}`` spheres and the ``ground`` plane.
+        model: the snake with the ``tube{k}_{i}`` capsules and the ``ground`` plane.
         geometry: its chain.
+
+    Raises:
+        ValueError: the model has no native ground capsules.
     """
 
     def __init__(self, model: mujoco.MjModel, geometry: ChainGeometry) -> None:
+        s = capsule_count(model)
+        if s == 0:
+            raise ValueError("the model has no native ground capsules (MjcfOptions.ground)")
         geom = mujoco.mjtObj.mjOBJ_GEOM
-        names = sphere_names(geometry.nb)
-        self.spheres = np.array([mujoco.mj_name2id(model, geom, n) for n in names])
-        if np.any(self.spheres < 0):
-            raise ValueError("the model has no native ground spheres (MjcfOptions.ground)")
-        self.index = {int(g): i for i, g in enumerate(self.spheres)}
-        self.radius = model.geom_size[self.spheres, 0]
+        names = capsule_names(geometry.nb, s)
+        self.capsules = np.array([mujoco.mj_name2id(model, geom, n) for n in names])
+        self.index = {int(g): i for i, g in enumerate(self.capsules)}
+        self.radius = model.geom_size[self.capsules, 0]
+        self.half = model.geom_size[self.capsules, 1]
+        # each capsule's axis in its link's frame, turned to point from the +r tube to the -r
+        # one (the link's -x): what tells its two contacts apart
+        local = np.zeros((self.capsules.size, 9))
+        for i, g in enumerate(self.capsules):
+            mujoco.mju_quat2Mat(local[i], model.geom_quat[g])
+        self.sign = -np.sign(local[:, 2])  # the axis' x component: -1 when it points to -x
+
+    def ends(self, data: mujoco.MjData) -> np.ndarray:
+        """The capsules' end-sphere centres on the tube axes (2 s nb / 2, 2, 3) [m], capsule by
+        capsule (``native_ground.capsule_names``): the +r end, the -r end."""
+        centre = data.geom_xpos[self.capsules]
+        axis = data.geom_xmat[self.capsules].reshape(-1, 3, 3)[:, :, 2]
+        step = (self.sign * self.half)[:, None] * axis  # from the +r end to the -r end
+        return np.stack((centre - step, centre + step), axis=1)
 
     def contacts(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """contact_point (K, 3), contact_normal (K,), contact_friction (K, 3) at the state
         (after ``mj_forward``)."""
-        k = self.spheres.size
-        point = data.geom_xpos[self.spheres].copy()
-        point[:, 2] -= self.radius
-        normal, friction = np.zeros(k), np.zeros((k, 3))
+        ends = self.ends(data)
+        point = ends.copy()
+        point[..., 2] -= self.radius[:, None]
+        normal, friction = np.zeros(ends.shape[:2]), np.zeros(ends.shape)
         local = np.zeros(6)
         for c in range(data.ncon):
             con = data.contact[c]
-            i = self.index.get(int(con.geom1), self.index.get(int(con.geom2)))
-            if i is None:
+            i = self.index.get(int(con.geom2))
+            if i is None:  # the pairs put the plane first, the capsule second
                 continue
             mujoco.mj_contactForce(model, data, c, local)
-            frame = con.frame.reshape(3, 3)  # rows: the normal (geom1 to geom2), two tangents
-            world = frame.T @ local[:3]  # the force on geom2
-            if int(con.geom1) == int(self.spheres[i]):
-                world = -world
-            normal[i] += world[2]
-            friction[i, :2] += world[:2]
-            point[i] = con.pos
-        return {"contact_point": point, "contact_normal": normal, "contact_friction": friction}
+            world = con.frame.reshape(3, 3).T @ local[:3]  # the force on geom2, the capsule
+            centre = 0.5 * (ends[i, 0] + ends[i, 1])
+            e = int(np.dot(con.pos - centre, ends[i, 1] - ends[i, 0]) > 0.0)
+            normal[i, e] = world[2]
+            friction[i, e, :2] = world[:2]
+        return {
+            "contact_point": point.reshape(-1, 3),
+            "contact_normal": normal.reshape(-1),
+            "contact_friction": friction.reshape(-1, 3),
+        }

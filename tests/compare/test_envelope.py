@@ -1,4 +1,4 @@
-"""The validation envelope (issue 12): its case set, its summary, that it can fail, its CLI."""
+"""The validation envelope: its case set, its summary, that it can fail, its CLI."""
 
 from __future__ import annotations
 
@@ -9,8 +9,11 @@ import numpy as np
 import pytest
 
 from compare import envelope, envelope_page, tradeoff
-from compare.tolerances import ENVELOPE_TARGETS
+from compare.metrics import crawl_speed_error
+from compare.tolerances import CRAWL_TARGETS, ENVELOPE_TARGETS
+from custom_model.params import GroundParams
 from softsnake_cli.main import main
+from softsnake_mj.options import MjcfOptions
 
 DRAG_X15 = (("drag_coefficient", 1.5),)
 
@@ -22,7 +25,18 @@ def built() -> dict:
 
 @pytest.fixture(scope="module")
 def quick() -> envelope.Envelope:
-    return envelope.run_envelope(envelope.select(quick=True), ("law", "native"))
+    return envelope.run_envelope(envelope.select(quick=True, terrain="water"), ("law", "native"))
+
+
+# The law path's derived step on the ground (softsnake_mj.model.timestep, the ground's
+# regularised friction), given so that the ground tests skip the eigenvalues that derive it.
+GROUND_OPTIONS = {"law": MjcfOptions(timestep=1 / 1110)}
+
+
+@pytest.fixture(scope="module")
+def ground_quick() -> envelope.Envelope:
+    selected = envelope.select(quick=True, terrain="ground")
+    return envelope.run_envelope(selected, ("law", "native"), options=GROUND_OPTIONS)
 
 
 def test_case_set_covers_the_issue_dimensions(built):
@@ -46,6 +60,53 @@ def test_case_set_covers_the_issue_dimensions(built):
         assert {getattr(s.water, field) / ref for s in scen} >= {0.5, 1, 2}
     assert len(built) == len(envelope.cases())  # names unique
     assert set(envelope.QUICK) <= set(built) and 3 <= len(envelope.QUICK) <= 4
+
+
+def test_ground_cases_cover_friction_stiffness_slip_modules_omega_and_extension(built):
+    """The crawls vary one ground or gait dimension at a time from the base crawl, each for
+    three periods; the anisotropic ones run on the law path only (native's friction is
+    symmetric along the tube), the isotropic one on both."""
+    ground = [(c, s) for c, s in built.values() if c.group == "ground"]
+    base = GroundParams()
+    scen = [s for _, s in ground]
+    assert all(s.water.model == "none" and s.ground is not None for s in scen)
+    mu = {(s.ground.mu_forward, s.ground.mu_backward, s.ground.mu_lateral) for s in scen}
+    assert {(0.11, 0.14, 0.20), (0.22, 0.28, 0.40), (0.14, 0.14, 0.14)} <= mu
+    assert {s.ground.stiffness / base.stiffness for s in scen} >= {0.5, 1.0, 2.0}
+    assert {s.ground.slip_speed / base.slip_speed for s in scen} >= {0.5, 1.0}
+    assert {s.params.n_modules for s in scen} >= {2, 3, 5}
+    assert {s.gait.omega for s in scen} >= {1.0, 2.0}
+    assert {s.gait.actuator_phase for s in scen} == {0.0, math.pi}
+    for c, s in ground:
+        assert s.duration == pytest.approx(3 * s.gait.period)
+        iso = s.ground.mu_forward == s.ground.mu_backward == s.ground.mu_lateral
+        assert c.runs_on("native") == iso and c.runs_on("law")
+    assert set(envelope.GROUND_QUICK) <= {c.name for c, _ in ground}
+
+
+def test_ground_quick_rows_are_judged_against_the_crawl_targets(ground_quick):
+    """The fast crawl (omega 2 rad/s) runs on the law path only; its speed error is the crawl's
+    (floor 0.005 L per period) and its verdict that of CRAWL_TARGETS."""
+    assert [(r.case, r.water) for r in ground_quick.rows] == [("ground_omega_2", "law")]
+    (row,) = ground_quick.rows
+    s = envelope.select(["ground_omega_2"])[0].scenario()
+    v = row.speeds
+    assert row.errors["speed_error"] == crawl_speed_error(s, v["reference"], v["mujoco"])
+    for e, ok in row.verdict.items():
+        assert ok == (row.errors[e] <= CRAWL_TARGETS["law"][e].hi)
+    assert set(row.verdict) == set(CRAWL_TARGETS["law"])
+    assert row.errors["water_fz_rms"] is None  # dry land: no water force
+    assert ground_quick.summary["law"]["cases"] == 1
+
+
+def test_a_planted_lateral_friction_fails_the_crawl(ground_quick):
+    """MuJoCo's ground law with mu_lateral x1.5: a serpentine crawl's thrust is the lateral
+    grip against the axial slip, so its speed moves by far more than the 5 % target."""
+    case = envelope.select(["ground_omega_2"])[0].planted(ground=(("mu_lateral", 1.5),))
+    row = envelope.run_envelope([case], ("law",), options=GROUND_OPTIONS).rows[0]
+    honest = ground_quick.rows[0]
+    assert not row.verdict["speed_error"] and not row.passed
+    assert row.errors["speed_error"] > 2 * max(honest.errors["speed_error"], 0.05)
 
 
 def test_durations_measure_speed_over_two_periods(built):

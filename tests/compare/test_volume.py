@@ -1,4 +1,4 @@
-"""The cross-validation under the volume law (issue 13): the law on both backends, its own water
+"""The cross-validation under the volume law: the law on both backends, its own water
 metrics (displaced volume for submerged points), labels that say the law, the native
 calibration skipped with a note, and the report page playing its videos inline."""
 
@@ -33,8 +33,8 @@ def with_slices(traj, area: float, n_slices: int = 60):
 def test_volume_metrics_compare_displaced_volume_not_points() -> None:
     """Under "volume" the submerged point count gives way to the displaced hull volume as
     buoyancy, rho g V / W; a MuJoCo hull displacing 10 % more measures exactly 10 % of the
-    reference's buoyancy; the speed ratio is held to issue 13's 10 %; without slices on one
-    side the volume metric is skipped with its reason."""
+    reference's buoyancy; the speed ratio is held to speed_ratio_volume's 10 %; without slices
+    on one side the volume metric is skipped with its reason."""
     s = scenarios.drop(water=WaterParams(model="volume"), duration=2.0)
     area = 6.667e-4  # m^2: the floating hull (docs/volume.md)
     ref = with_slices(straight_swim(0.0, 2.0), area)

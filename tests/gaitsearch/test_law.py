@@ -1,6 +1,6 @@
-"""The water law in sweeps (issue 13): ``SweepConfig(law=...)`` runs every gait under that law,
-rows of the volume law have their own keys, and rows of the points law keep the keys of the
-results folders written before the law was a setting (so those folders still resume)."""
+"""The water law in sweeps: ``SweepConfig(law=...)`` runs every gait under that law, rows of
+the volume law have their own keys, and rows of the points law keep the keys of results
+folders without a law setting (so those folders still resume)."""
 
 from __future__ import annotations
 

@@ -152,11 +152,11 @@ def uninterrupted(tmp_path_factory):
     return out, result
 
 
-# The file columns of results.csv / results.jsonl: a resumed folder of an older sweep must read
-# the same (SweepRow's field order is the file order).
+# The file columns of results.csv / results.jsonl (SweepRow's field order is the file order); a
+# record without actuator_phase reads as the bending wave (tests/gaitsearch/test_ground.py).
 FILE_COLUMNS = (
-    "backend,options,label,delta,omega,amplitude,offset,duration,period,status,speed,speed_bl,"
-    "heading,heading_drift,water_force_xy,water_force_z,error"
+    "backend,options,label,delta,omega,amplitude,offset,actuator_phase,duration,period,status,"
+    "speed,speed_bl,heading,heading_drift,water_force_xy,water_force_z,error"
 )
 
 
@@ -212,8 +212,8 @@ def test_dask_cluster_gives_the_rows_of_the_local_run(uninterrupted):
 
 
 def test_warp_executor_gives_the_rows_of_the_local_run_within_float32(uninterrupted):
-    """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (issue 15's
-    bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""
+    """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (the Warp
+    executor's bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""
     from softsnake_mj.warp import available
 
     if not available():
@@ -302,7 +302,7 @@ def _row(backend, delta, omega, speed, label=""):
     return SweepRow(
         backend=backend, options='{"water":"native"}' if backend == "mujoco" else "x",
         label=label, delta=delta, omega=omega, amplitude=1.5, offset=1.5,
-        duration=40.0, period=2 * math.pi / omega, status="ok", speed=speed,
+        actuator_phase=math.pi, duration=40.0, period=2 * math.pi / omega, status="ok", speed=speed,
         speed_bl=speed / 0.45, heading=10.0, heading_drift=1.0,
         water_force_xy=0.01, water_force_z=2.94, error="",
     )  # fmt: skip

@@ -319,3 +319,62 @@ def test_a_volume_trajectory_shows_its_hull_not_red_points(tmp_path):
     first = next(it)
     it.close()
     assert green_pixels(first) > 300 and magenta_pixels(first) == 0
+
+
+# -- the ground ----------------------------------------------------------------------------------
+def carpet_pixels(frame: np.ndarray) -> int:
+    """The carpet floor's browns (red over green over blue, all dim; not the orange body)."""
+    f = frame.astype(int)
+    r, g, b = f[..., 0], f[..., 1], f[..., 2]
+    return int(np.sum((r > g + 15) & (g > b + 5) & (r < 190) & (r > 50)))
+
+
+def contact_pixels(frame: np.ndarray) -> int:
+    """The contact discs at the even share of the weight (cyan: green and blue high, red low)."""
+    f = frame.astype(int)
+    return int(np.sum((f[..., 0] < 120) & (f[..., 1] > 150) & (f[..., 2] > 150)))
+
+
+@pytest.fixture(scope="module")
+def crawl():
+    """0.3 s of gait 2 crawling on dry land from rest, on the reference."""
+    from compare.crawl import crawl_study
+
+    return simulate(crawl_study("crawl_gait2", duration=0.3))
+
+
+def test_the_contact_markers_grow_with_the_load_and_turn_from_yellow_to_violet():
+    """A disc's area follows the load (radius CONTACT_RADIUS sqrt(N / share), within half and
+    twice that radius), its colour runs through the ramp from no load over the share to twice
+    it; an unloaded contact is not drawn."""
+    from softsnake_mj.renderer import CONTACT_RADIUS, CONTACT_RAMP, ContactMarkers
+
+    share = 0.1
+    normal = np.array([0.0, 0.001 * share, share, 4 * share, 2 * share])
+    marks = ContactMarkers(np.arange(15.0).reshape(5, 3), normal, share)
+    points, radius, colour = marks.loaded()
+    assert len(points) == 4 and points[0] == pytest.approx([3.0, 4.0, 5.0])
+    assert radius / CONTACT_RADIUS == pytest.approx([0.5, 1.0, 2.0, math.sqrt(2.0)])
+    assert colour[1].tolist() == CONTACT_RAMP[1].tolist()
+    assert colour[2].tolist() == colour[3].tolist() == CONTACT_RAMP[2].tolist()
+    assert np.abs(colour[0] - CONTACT_RAMP[0]).max() <= 1  # 0.001 of the share
+
+
+def test_a_crawl_frame_shows_the_carpet_floor_and_the_contacts(crawl):
+    """Dry land: the top camera sees the carpet at the ground (no water surface) and the 120
+    contact discs (two tubes x 60 slices) of a body resting evenly on it; the reference's
+    label says the ground. A swimming frame has no carpet."""
+    size = (320, 240)
+    n, it = render.frames(crawl, "top", size, fps=5, duration=0.2)
+    frame = list(it)[-1]
+    assert carpet_pixels(frame) > 0.5 * size[0] * size[1]
+    f = frame.astype(int)  # the orange body, brighter than the carpet: ~210 x 7 px at 320x240
+    assert np.sum((f[..., 0] > 200) & (f[..., 1] > 90) & (f[..., 2] < 120)) > 700
+    assert contact_pixels(frame) > crawl.contact_normal.shape[1]  # a disc of > 1 px each
+    from custom_model.params import GroundParams
+
+    assert render.trajectory_ground(crawl) == GroundParams()
+    assert render._label(crawl) == "reference model (ground)"
+    swim = simulate(scenarios.gait1(duration=0.1))
+    _, water = render.frames(swim, "top", size, fps=10, duration=0.1)
+    assert carpet_pixels(list(water)[-1]) < 0.01 * size[0] * size[1]

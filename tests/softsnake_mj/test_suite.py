@@ -56,7 +56,8 @@ class SwimNativeConformanceTest(_Conformance, absltest.TestCase):
 
 
 def test_all_tasks_load_with_the_documented_specs():
-    assert suite.ALL_TASKS == (("soft_snake", "swim"), ("soft_snake", "swim_to_target"))
+    names = ("swim", "swim_to_target", "crawl", "crawl_to_target")
+    assert suite.ALL_TASKS == tuple(("soft_snake", name) for name in names)
     for domain, task in suite.ALL_TASKS:
         env = suite.load(domain, task, task_kwargs={"time_limit": SHORT})
         spec = env.action_spec()
@@ -66,7 +67,8 @@ def test_all_tasks_load_with_the_documented_specs():
         obs = env.observation_spec()
         keys = ["joint_positions", "joint_velocities", "pressures", "direction"]
         keys += ["com_velocity", "mean_velocity"]
-        keys += ["to_target"] if task == "swim_to_target" else []
+        keys += ["normal_force"] if task.startswith("crawl") else []  # per module, on the ground
+        keys += ["to_target"] if task.endswith("_to_target") else []
         assert list(obs) == keys
         n_joints = 3 * MjcfOptions().links_per_module  # 3 modules x links, (slide, hinge) each
         assert obs["joint_positions"].shape == (2 * n_joints,)

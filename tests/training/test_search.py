@@ -17,6 +17,13 @@ def test_config_is_validated():
         TrainConfig(task="run")
     with pytest.raises(ValueError, match="TrainConfig.sigma"):
         TrainConfig(sigma=0.0)
+    with pytest.raises(ValueError, match="TrainConfig.ground"):
+        TrainConfig(task="crawl", ground="mud")
+    with pytest.raises(ValueError, match="crawls on dry ground"):
+        TrainConfig(task="crawl", water="native")
+    with pytest.raises(ValueError, match="swims"):
+        TrainConfig(task="swim", ground="native")
+    assert TrainConfig(task="crawl_to_target", ground="native").crawls
 
 
 def test_resume_gives_the_uninterrupted_result(tmp_path):

@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from custom_model.params import SnakeParams
+from custom_model.params import GroundParams, SnakeParams
+from softsnake_mj.suite.soft_snake import CRAWL_TARGET_GAITS
 from training.policy import PeriodicPolicy, wave_theta
 from training.report import write_report
 from training.search import TrainConfig, TrainResult
@@ -47,3 +48,29 @@ def test_replay_on_the_reference(tmp_path):
     assert s["transfer"]["transfer_ratio"] > 0
     for name in ("report.json", "report.html", "learning_curve.png", "transfer.png"):
         assert (tmp_path / name).stat().st_size > 100
+
+
+@pytest.mark.slow
+def test_crawl_replays_on_the_reference_crawling():
+    """The crawl task's learnt commands replay on the reference crawling on the same ground
+    (``Scenario.ground``, the start at rest on it: its contact normal forces carry the weight
+    n m g = 2.943 N at t = 0, to the rest equilibrium's 1e-3), and both backends' CoM paths
+    go the same way at the same speed. A 1 s episode of the ground's target wave (~16 s of
+    CPU: the reference's numpy path at omega = 5 rad/s). Both run the one ground law; what
+    differs is the chain's discretisation, measured 0.3 % on this run (transfer ratio 0.997)
+    and 0.2 % on gait 2's 13 s crawl (docs/training.md): 5 % bounds it with margin."""
+    cfg = TrainConfig(task="crawl", time_limit=1.0, iterations=1, seed=2)
+    policy = PeriodicPolicy(6)
+    tr = run_transfer(TrainResult(cfg, wave_theta(policy, *CRAWL_TARGET_GAITS["law"])))
+    ref = tr.reference
+    assert ref.metadata["scenario"]["ground"]["mu_lateral"] == GroundParams().mu_lateral
+    assert ref.metadata["scenario"]["water"]["model"] == "none"
+    weight = 3 * SnakeParams().module_mass * SnakeParams().gravity
+    np.testing.assert_allclose(ref.contact_normal[0].sum(), weight, rtol=1e-3)
+    np.testing.assert_array_equal(ref.pressure_command[:-1], tr.command)
+    np.testing.assert_allclose(ref.com[0, :2], tr.mujoco_com[0, :2], atol=2e-3)
+    d_mj = tr.mujoco_com[-1, :2] - tr.mujoco_com[0, :2]
+    d_ref = ref.com[-1, :2] - ref.com[0, :2]
+    cos = d_mj @ d_ref / (np.linalg.norm(d_mj) * np.linalg.norm(d_ref))
+    assert cos > math.cos(math.radians(45))
+    assert abs(tr.summary()["transfer_ratio"] - 1.0) < 0.05
