@@ -17,13 +17,17 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/softsnake paper --out out/
 
+# One BLAS thread per test process: $(JOBS) workers on as many cores, each with OpenBLAS's own
+# spinning threads, slow its small eigenvalue problems (the step derivation) a hundredfold.
+ONE_THREAD := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
+
 # Everything: lint, then every test on $(JOBS) cores (CI runs this).
 test: lint
-	$(BIN)/python -m pytest -q -n $(JOBS)
+	$(ONE_THREAD) $(BIN)/python -m pytest -q -n $(JOBS)
 
 # The edit loop: lint and the fast tier (tests not marked slow), on $(JOBS) cores.
 check: lint
-	$(BIN)/python -m pytest -q -n $(JOBS) -m "not slow"
+	$(ONE_THREAD) $(BIN)/python -m pytest -q -n $(JOBS) -m "not slow"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -7,7 +7,7 @@ shown as DEVIATION (the report and the page say which metrics and why) instead o
 other failing metric still fails it, and the metrics keep their tolerances and verdicts. Nothing
 here moves a tolerance: it records, measured, where a native water departs from the law by
 design (a native drop's splash, the native volume variant's gait 2, the native ground's
-isotropic friction on the anisotropic crawls), so that the report shows it as such.
+landing and its symmetric friction on the anisotropic crawls), so that the report shows it as such.
 """
 
 from __future__ import annotations
@@ -52,6 +52,18 @@ DEVIATIONS: tuple[Deviation, ...] = (
         "little drag it has acts in the air: the water force differs over the first second.",
         "docs/volume.md, 'The native approximation'",
     ),
+    Deviation(
+        "ground/native",
+        "crawl_drop",
+        ("ground_fz_rms",),
+        "MuJoCo's soft contact damper cannot fade in with depth: the native contacts take the "
+        "law's damping at the resting depth (0.57 of c_g), where the law's grows towards c_g "
+        "over the impact's millimetres. The native body lands on time and rests at the law's "
+        "depth (paths within tolerance, the rest to 1e-9 m), but it rebounds once (about 5.6 W "
+        "in one 30 Hz sample, then airborne in the next) where the law's landing is damped "
+        "out, so the normal force differs over the landing.",
+        "docs/native-ground.md, 'What MuJoCo cannot express'",
+    ),
 )
 
 
@@ -90,7 +102,7 @@ def _crawl_deviations() -> tuple[Deviation, ...]:
             name,
             FRICTION_METRICS,
             ANISOTROPIC_FRICTION,
-            "docs/validation.md, 'Crawling'",
+            "docs/ground.md, 'Crawl studies'",
         )
         for name in CRAWL_STUDIES
         if wave_of(name) is not None and not isotropic(name)

@@ -3,7 +3,7 @@
 from . import scenarios
 from .errors import SimulationError
 from .gaits import GAIT1, GAIT2, Gait
-from .params import SnakeParams, WaterParams
+from .params import GroundParams, SnakeParams, WaterParams
 from .scenarios import Scenario
 from .simulate import integrate, simulate
 from .solver import SolverOptions
@@ -13,6 +13,7 @@ __all__ = [
     "GAIT1",
     "GAIT2",
     "Gait",
+    "GroundParams",
     "Scenario",
     "SimulationError",
     "SnakeParams",

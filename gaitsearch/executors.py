@@ -9,8 +9,10 @@ Every executor gives the same rows (warp: float32, within the error stated in do
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 from multiprocessing import get_context
 
 from .config import SweepConfig
@@ -21,6 +23,22 @@ from .rows import SweepRow
 EXECUTORS = ("local", "dask", "warp")
 WARP_BATCH = 4096  # worlds per MuJoCo Warp batch (a GPU runs thousands at once)
 CONNECT_TIMEOUT_S = 5.0  # how long to wait for a Dask scheduler before giving up [s]
+# One BLAS thread per worker process: a worker per core, each with OpenBLAS's spinning threads,
+# slows the reference's small linear algebra many times over (unless the caller chose).
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextmanager
+def _one_blas_thread() -> Iterator[None]:
+    """The BLAS thread counts of :data:`BLAS_THREADS` set to 1 where unset, for processes
+    spawned inside (they read them at start), restored after."""
+    unset = [name for name in BLAS_THREADS if name not in os.environ]
+    os.environ.update(dict.fromkeys(unset, "1"))
+    try:
+        yield
+    finally:
+        for name in unset:
+            os.environ.pop(name, None)
 
 
 def run_local(points: list[GaitPoint], config: SweepConfig, workers: int) -> Iterator[SweepRow]:
@@ -46,7 +64,8 @@ def run_local(points: list[GaitPoint], config: SweepConfig, workers: int) -> Ite
 
         warm_up()
     # spawn: fresh interpreters, no forked copies of MuJoCo's or tqdm's threads
-    with ProcessPoolExecutor(min(workers, len(points)), mp_context=get_context("spawn")) as pool:
+    pool_of = ProcessPoolExecutor(min(workers, len(points)), mp_context=get_context("spawn"))
+    with _one_blas_thread(), pool_of as pool:
         futures = [pool.submit(evaluate, p, config) for p in points]
         try:
             for fut in as_completed(futures):

@@ -13,6 +13,7 @@ def _frames(path) -> tuple[int, tuple[int, int]]:
     return sum(1 for _ in gen), tuple(meta["size"])
 
 
+@pytest.mark.slow
 def test_render_both_backends_side_by_side(tmp_path, capsys):
     out = tmp_path / "videos" / "gait1.mp4"
     argv = ["render", "--scenario", "gait1", "--backend", "both", "--duration", "0.5"]

@@ -11,6 +11,8 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 # Each package and the packages it may import (custom_model <- softsnake_mj <- compare <- the
 # gait search, the learning baseline and the command line).
@@ -104,6 +106,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     return found
 
 
+@pytest.mark.slow
 def test_the_import_graph_has_no_circle() -> None:
     assert _cycles(_graph()) == []
 

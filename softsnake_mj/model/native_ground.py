@@ -21,7 +21,7 @@ on the compiled robot, set the direct (negative) solref so that
 
     K d / R = (k_g / 2) l,   B / R = (c_g / 2) l s(delta_rest)     (l: the contact's tube)
 
-with d = IMPEDANCE small, so the normal's added mass is 0.8 % of the body's. The friction rows
+with d = IMPEDANCE small, so the normal rows' added mass is 0.38 % of the body's. The friction rows
 have R_t = R / impratio (MuJoCo makes R_t mu^2 equal on both tangents) and a damping B_t
 (``solreffriction``): inside the cone a viscous slip B_t / R_t, the law's slope
 mu N_rest / v_s across the tube (the larger coefficient), with an added mass
@@ -52,7 +52,7 @@ from .xmlfmt import num, to_text, vec
 SIDES = ("l", "r")  # +r (actuator 1, sigma = 0) and -r: a capsule's first and second end
 GROUND_GEOM = "ground"  # the plane's name (softsnake_mj.model.scene)
 # The impedance d of every native contact: the normal row's added mass 1 / R is d / (1 - d) of
-# the model's approximate inertia 1 / A, 0.8 % of the body's mass over all contacts (the
+# the model's approximate inertia 1 / A, 0.38 % of the body's mass over all contacts (the
 # measured bounce in docs/native-ground.md); MuJoCo's lower bound is 1e-4.
 IMPEDANCE = 1e-3
 # The friction rows' added mass 1 / R_t across the tube, in units of 1 / A (along: times

@@ -44,9 +44,9 @@ def coupling_gains(
     N s/m] and "hinge" [N m/rad, N m s/rad], both times ``scale``
     (``MjcfOptions.coupling_stiffness``).
 
-    "spatial" (the legacy mechanism): the neighbour tendons q_k - q_(k-1), COUPLING_FACTOR
-    times what the two actuators put on one joint (2 K, 2 K r^2), with the actuators'
-    damping-to-stiffness ratio eta / K.
+    "spatial" (the coarse mechanism of ``benchmarks/mujoco.py``): the neighbour tendons
+    q_k - q_(k-1), COUPLING_FACTOR times what the two actuators put on one joint (2 K, 2 K r^2),
+    with the actuators' damping-to-stiffness ratio eta / K.
 
     "fixed": the modal coupling, the energy k_c / 2 sum_k (q_k - mean q)^2 over each
     module's joints of a kind, which puts every non-uniform mode of a module at the same

@@ -75,6 +75,7 @@ def test_warp_benchmark_c_rollout_runs() -> None:
     assert bench.sample_cost(snake, repeats=2) > 0.0
 
 
+@pytest.mark.slow
 def test_instructions_benchmark_counts_the_native_step(tmp_path) -> None:
     """benchmarks/instructions.py's pieces on 2 steps of the points' native model: the dumped
     model and controls replay, the wall-clock calibration is positive, and (where valgrind
@@ -93,6 +94,7 @@ def test_instructions_benchmark_counts_the_native_step(tmp_path) -> None:
     assert instructions > 0
 
 
+@pytest.mark.slow
 def test_instructions_benchmark_child_steps_the_law_as_the_callback(tmp_path) -> None:
     """The law's row: the child that callgrind runs installs the law's passive callback before
     stepping the dumped model (its tables travel in the .mjb), and stops with an error when
@@ -115,3 +117,14 @@ def test_env_benchmark_steps_both_waters() -> None:
     for water in bench.WATERS:
         rate = bench._dm_control(3, "points", water)
         assert math.isfinite(rate) and rate > 0.0
+
+
+def test_ground_benchmark_measures_every_variant_crawling() -> None:
+    """benchmarks/ground.py's rows on a 0.2 s crawl (the task: 5 control steps): each a
+    positive, finite rate, and the crawl is the paper's gait 1 on the default ground."""
+    bench = _load("ground")
+    sc = bench.scenario("crawl", 0.2)
+    assert sc.ground is not None and sc.gait.name == "gait1"
+    for variant in bench.VARIANTS:
+        rate = bench.measure(variant, "crawl", bench.WARM_UP)
+        assert math.isfinite(rate) and rate > 0.0, variant

@@ -10,6 +10,7 @@ from compare.tolerances import TOLERANCES, Tolerance
 from softsnake_cli.main import main
 
 
+@pytest.mark.slow
 def test_compare_writes_report(tmp_path, capsys) -> None:
     out = tmp_path / "rep"
     code = main(
@@ -34,6 +35,7 @@ def test_compare_writes_report(tmp_path, capsys) -> None:
     assert (out / "index.html").stat().st_size > 10_000  # figures embedded
 
 
+@pytest.mark.slow
 def test_strict_exit_status(tmp_path, monkeypatch) -> None:
     # 0.2 s of the 0.3 m drop: both backends are still in free fall, so everything agrees.
     out = tmp_path / "rep"

@@ -48,6 +48,7 @@ def crawl_report(name: str, ref, mj, ground: str = "law") -> Report:
 
 
 # -- the studies ---------------------------------------------------------------------------------
+@pytest.mark.slow
 def test_crawl_studies_start_at_rest_on_dry_land_for_three_periods():
     """Every crawl starts at the static rest on the ground (the residual of the reference's
     static forces below rest_equilibrium's 1e-10 N), on dry land, and runs three periods: the
@@ -187,6 +188,7 @@ LAW_STEP = 1 / 1110
 STEP_TEXT = f"{LAW_STEP:.12g}"
 
 
+@pytest.mark.slow
 def test_the_drop_lands_on_the_law_path_as_on_the_reference(tmp_path):
     """0.3 s of the 3 cm drop on the law path: a free fall of 0.078 s, then the impact on
     k_g = 2e4 N/m per metre (the force peaks near 13 W for ~20 ms) and the bounce, damped at
@@ -209,6 +211,7 @@ def test_the_drop_lands_on_the_law_path_as_on_the_reference(tmp_path):
 
 
 # -- the command line ----------------------------------------------------------------------------
+@pytest.mark.slow
 def test_compare_runs_a_ground_study_on_both_paths(tmp_path, capsys):
     """0.07 s of the 3 cm drop on both ground paths: both fall freely (the tubes reach the
     ground at 0.078 s), so the paths agree to MuJoCo's step (< 0.1 mm) and nothing touches the

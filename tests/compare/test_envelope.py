@@ -84,6 +84,7 @@ def test_ground_cases_cover_friction_stiffness_slip_modules_omega_and_extension(
     assert set(envelope.GROUND_QUICK) <= {c.name for c, _ in ground}
 
 
+@pytest.mark.slow
 def test_ground_quick_rows_are_judged_against_the_crawl_targets(ground_quick):
     """The fast crawl (omega 2 rad/s) runs on the law path only; its speed error is the crawl's
     (floor 0.005 L per period) and its verdict that of CRAWL_TARGETS."""
@@ -99,6 +100,7 @@ def test_ground_quick_rows_are_judged_against_the_crawl_targets(ground_quick):
     assert ground_quick.summary["law"]["cases"] == 1
 
 
+@pytest.mark.slow
 def test_a_planted_lateral_friction_fails_the_crawl(ground_quick):
     """MuJoCo's ground law with mu_lateral x1.5: a serpentine crawl's thrust is the lateral
     grip against the axial slip, so its speed moves by far more than the 5 % target."""
@@ -125,6 +127,7 @@ def test_random_pressures_stay_in_range_and_are_smooth(built):
     assert np.array_equal(again(1.234), s.gait.function(1.234))  # seeded
 
 
+@pytest.mark.slow
 def test_quick_rows_and_summary(quick, tmp_path):
     assert [(r.case, r.water) for r in quick.rows] == [
         (c, w) for c in envelope.QUICK for w in ("law", "native")
@@ -149,6 +152,7 @@ def test_quick_rows_and_summary(quick, tmp_path):
     assert "Validation envelope" in paths["html"].read_text()
 
 
+@pytest.mark.slow
 def test_a_planted_drag_fails_the_path_targets(quick):
     case = envelope.select(["omega_2"])[0].planted(water=DRAG_X15)
     row = envelope.run_envelope([case], ("law",)).rows[0]
@@ -157,6 +161,7 @@ def test_a_planted_drag_fails_the_path_targets(quick):
     assert row.errors["head_rms"] > 2 * honest.errors["head_rms"]
 
 
+@pytest.mark.slow
 def test_tradeoff_point_agrees_with_the_envelope_row(quick):
     (point,) = tradeoff.run_tradeoff(
         tradeoff.select_configs(["law default"]), gait_names=["omega_2"]

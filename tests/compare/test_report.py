@@ -75,6 +75,7 @@ def test_mj_scenario_must_keep_duration(fast_gait) -> None:
         compare_backends(scenario, reference=ref, mj_scenario=other)
 
 
+@pytest.mark.slow
 def test_job_writes_report_with_every_metric(tmp_path) -> None:
     job = Job(
         scenarios=("drop",),

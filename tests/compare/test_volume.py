@@ -69,6 +69,7 @@ def test_study_passes_the_law_and_keeps_the_paper_scenarios() -> None:
         Job(law="bubbles")
 
 
+@pytest.mark.slow
 def test_volume_job_labels_the_law_and_skips_the_calibration(tmp_path) -> None:
     """A short paper job under "volume": every report runs the law on both backends, the
     labels and report.json say so, the native report states the metric it cannot compute,
@@ -100,6 +101,7 @@ def test_volume_job_labels_the_law_and_skips_the_calibration(tmp_path) -> None:
     assert "native calibration skipped" in html and "water law <code>volume</code>" in html
 
 
+@pytest.mark.slow
 def test_page_plays_every_video_inline_and_points_keeps_its_keys(tmp_path) -> None:
     """Every video is a <video> player with its path relative to the page; a points job keeps
     its labels and report keys (no law, skipped or notes keys)."""

@@ -252,6 +252,7 @@ def test_euler_singularity_is_a_loud_error_with_its_time():
     assert info.value.t == pytest.approx(math.pi / 10, abs=0.02)
 
 
+@pytest.mark.slow
 def test_leaving_the_bend_range_is_the_numpy_paths_error():
     """An undamped snap of module 1 (l' = +-20 m/s) bends it past MAX_BEND within ~33 ms: both
     paths stop there with the same message; their times differ by where a step lands."""
@@ -268,6 +269,7 @@ def test_leaving_the_bend_range_is_the_numpy_paths_error():
     assert errors[0] == pytest.approx(errors[1], abs=1e-3)
 
 
+@pytest.mark.slow
 def test_max_step_bounds_the_compiled_steps():
     s = scenarios.drop(duration=1.0)
     opt = SolverOptions(max_step=0.01)
@@ -277,6 +279,7 @@ def test_max_step_bounds_the_compiled_steps():
     np.testing.assert_allclose(a.y, b.y, rtol=0, atol=1e-7)
 
 
+@pytest.mark.slow
 def test_compiled_run_takes_the_numpy_runs_steps():
     """The port of scipy's BDF: same work counts up to the round-off of the kernels."""
     s = scenarios.gait1(duration=3.0)
@@ -313,6 +316,7 @@ def test_progress_pauses_do_not_change_the_run():
     assert a.stats.n_steps == b.stats.n_steps > model.STEPS_PER_CALL
 
 
+@pytest.mark.slow
 def test_compiled_code_is_loaded_from_the_disk_cache():
     """A new process finds the kernels in numba's on-disk cache (filled by this test session)
     instead of compiling them again."""

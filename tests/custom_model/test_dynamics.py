@@ -76,6 +76,7 @@ def energy_series(sol, pressures):
     return np.array([dyn.energy(y[:n], y[n:], pressures) for y in sol.y])
 
 
+@pytest.mark.slow
 def test_energy_conserved_without_damping_and_water():
     """eta = 0, water off: T + V_gravity + V_elastic - k_p P l is constant (SPEC 3: << 1e-6)."""
     # A softer actuator (K = 100 N/m) keeps the undamped oscillations slow enough for a quick

@@ -106,6 +106,7 @@ def test_bad_pressure_function_fails_at_its_time():
         simulate(Scenario("bad", gait=Gait.from_function(pressures), duration=1.0))
 
 
+@pytest.mark.slow
 def test_mirror_gait_mirrors_the_swim():
     """Swapping the two actuators of every module reflects the snake about the x-z plane."""
     s = scenarios.gait1(duration=6.0)

@@ -124,6 +124,7 @@ def pulled_com_velocity(pull: np.ndarray, duration: float) -> np.ndarray:
     return (com[1] - com[0]) / 0.5
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("axis", ["along", "across"])
 def test_terminal_speed_of_a_pulled_floating_body(axis: str):
     """SPEC 4b's closed forms: along the axis F = 1/2 rho C_t P L v^2, across it

@@ -74,6 +74,7 @@ def test_bending_waves_keep_their_keys_and_old_rows_still_load():
     assert [p.actuator_phase for p in grid] == [0.0, math.pi / 2]
 
 
+@pytest.mark.slow
 def test_a_batched_extension_crawl_goes_straight_head_first():
     """An extension wave stretches the modules without bending them, so the body stays on its
     axis: the crawl's heading is 0 or 180 deg to round-off. It ratchets on the skin's friction
@@ -91,6 +92,7 @@ def test_a_batched_extension_crawl_goes_straight_head_first():
     assert row.speed == pytest.approx(traj.swimming_speed(EXTENSION.period), rel=1e-12)
 
 
+@pytest.mark.slow
 def test_cli_sweeps_the_actuator_phase_on_the_ground_and_resumes(tmp_path, capsys):
     args = ["sweep", "--terrain", "ground", "--backend", "reference", "--delta", "pi/3"]
     args += ["--omega", "4", "--actuator-phase", "0,pi", "--periods", "2", "--no-paper-gaits"]
@@ -122,6 +124,7 @@ def test_the_actuator_phase_is_a_searchable_dimension():
     assert space.encode(hi) == pytest.approx([1.0, 1.0])
 
 
+@pytest.mark.slow
 def test_optimize_searches_crawls_over_the_actuator_phase(tmp_path):
     """CMA-ES on the ground over delta and the actuator phase at omega 4 rad/s (reference
     backend, 6 gaits): every gait within bounds, the phase searched, the report written."""

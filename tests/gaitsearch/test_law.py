@@ -46,6 +46,7 @@ def test_volume_rows_have_their_own_keys_and_scenarios():
         SweepConfig(law="bubbles")
 
 
+@pytest.mark.slow
 def test_volume_gait1_swims_faster_than_under_points_batched():
     """Gait 1 on MuJoCo's native water, batched: the volume law's anisotropic drag makes
     thrust that the points law's isotropic drag barely makes (docs/volume.md: 5.9 against

@@ -211,6 +211,7 @@ def test_dask_cluster_gives_the_rows_of_the_local_run(uninterrupted):
     assert on_dask.n_run == 2 and on_dask.rows == result.rows[1:]
 
 
+@pytest.mark.slow
 def test_warp_executor_gives_the_rows_of_the_local_run_within_float32(uninterrupted):
     """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (the Warp
     executor's bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""
@@ -232,6 +233,7 @@ def test_warp_executor_refuses_python_water():
         list(executors.run_warp(points, SweepConfig(backend="reference", periods=2)))
 
 
+@pytest.mark.slow
 def test_unreachable_scheduler_is_a_one_line_error(tmp_path, capsys, monkeypatch):
     """Nothing listens on the port: the sweep stops after the short connect timeout with one
     line naming the address and exit status 2, no traceback."""

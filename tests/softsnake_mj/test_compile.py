@@ -302,6 +302,7 @@ def test_choose_gl_respects_the_users_backend(monkeypatch: pytest.MonkeyPatch) -
     assert choose_gl() == "egl"
 
 
+@pytest.mark.slow
 def test_import_does_not_pull_the_reference_integrator() -> None:
     """``import softsnake_mj`` (and building a model) loads neither scipy.integrate (the
     reference's integrator) nor dm_control."""

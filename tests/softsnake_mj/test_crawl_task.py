@@ -131,6 +131,7 @@ def test_native_ground_normal_forces_carry_the_weight():
     np.testing.assert_allclose(phys.module_normal_forces(), per_module, rtol=1e-12)
 
 
+@pytest.mark.slow
 def test_the_suite_steps_the_ground_as_the_stepper():
     """The crawl task's physics and ``softsnake_mj.simulate``'s snake of the same crawl
     scenario (``SnakeModel``, ``Stepper.run`` with the commands held over each control step)
@@ -204,6 +205,7 @@ def test_crawl_to_target_places_the_target_on_the_ground():
     assert math.isclose(ts.reward, 0.75, rel_tol=1e-12)
 
 
+@pytest.mark.slow
 def test_random_policy_earns_under_ten_percent():
     """Measured (docs/suite.md, 30 s episodes, seeds 0-19): uniformly random actions earn
     3.0 % of the maximum return on average, 3.6 % on the worst seed, under the bound of 10 %;

@@ -46,6 +46,7 @@ def test_fixed_tendon_lengths_are_the_reference_extensions() -> None:
         np.testing.assert_allclose(reference_from_qpos(data.qpos, p, 5, "fixed"), q, atol=1e-12)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("links", [5, 10, 20])
 def test_modal_coupling_makes_every_uneven_mode_equally_stiff(links: int) -> None:
     """The coupling's stiffness on one module's joints (the joint springs plus what each
@@ -188,6 +189,7 @@ def test_middle_root_gives_the_same_chain(actuation) -> None:
     np.testing.assert_allclose(vm, vt, atol=1e-8)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("preset", [None, "fast"])
 def test_free_space_drift_targets(preset) -> None:
     """The free-space targets over 10 s at the default options and the fast preset (the

@@ -17,6 +17,7 @@ SMALL = (160, 120)
 KWARGS = {"task_kwargs": {"time_limit": 0.3}, "size": SMALL}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("env_id", sorted(ENV_IDS) + sorted(FLAT_ENV_IDS))
 def test_check_env_passes(env_id):
     env = gymnasium.make(env_id, render_mode="rgb_array", **KWARGS)

@@ -167,6 +167,7 @@ def test_rollout_reports_a_vertical_slice_with_the_laws_message():
 
 
 # -- (d) numba's disk cache -----------------------------------------------------------------------
+@pytest.mark.slow
 def test_the_kernel_is_loaded_from_numbas_disk_cache():
     """A new process loads the callback and the readout's kernels from the on-disk cache
     (filled by this test run) instead of compiling them again: the cfunc reports a cache hit,

@@ -89,6 +89,7 @@ def _limit(water: str, integrator: str) -> float:
     return stability_limit(model, p, w, o)
 
 
+@pytest.mark.slow
 def test_native_timestep_derivation() -> None:
     """The native support's actuators are the points law's spring-damper on the same 62
     floating points: under Euler (the default) both are explicit, so the native heave mode has
@@ -121,6 +122,7 @@ def test_discrete_support_floats_at_a_large_step() -> None:
     assert abs(tr.tail[-1, 2] - z_float) < 0.01 * depth
 
 
+@pytest.mark.slow
 def test_default_step_converges_on_gait1() -> None:
     """Gait 1 for 3 s (the start, whose pressure step drives the largest joint rates, and the
     first swimming) at the default native step h = 1/240 s, h/2 and h/4. MuJoCo's schemes are

@@ -237,6 +237,7 @@ def predicted_slide(direction: str, s: object, model: mujoco.MjModel) -> float:
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("direction", list(SLIDES))
 def test_isotropic_native_friction_stops_after_v0_squared_over_2_mu_g(direction: str):
     """With mu = 0.14 in every direction the native friction is the law's: on the cone
@@ -251,6 +252,7 @@ def test_isotropic_native_friction_stops_after_v0_squared_over_2_mu_g(direction:
     assert distance == pytest.approx(V0**2 / (2 * 0.14 * PARAMS.gravity), rel=5e-3)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("direction", list(SLIDES))
 def test_the_native_friction_is_the_laws_symmetric_part_per_direction(direction: str):
     """With the law's anisotropic friction the native contacts slide with mu_lateral across

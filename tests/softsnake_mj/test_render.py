@@ -241,6 +241,7 @@ def test_an_interrupted_render_leaves_no_file(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_import_is_light_and_egl_is_chosen_when_unset():
     """Importing softsnake_mj loads neither Gymnasium nor dm_control nor PyOpenGL; rendering
     then sets MUJOCO_GL=egl when it was unset and renders off-screen."""
@@ -299,6 +300,7 @@ def test_the_hull_overlay_puts_the_waterline_on_the_surface():
     assert all(c[3] != WATERLINE_RGBA for c in high.capsules())  # a dry hull has no waterline
 
 
+@pytest.mark.slow
 def test_a_volume_trajectory_shows_its_hull_not_red_points(tmp_path):
     """Under the volume law the frames show the hull, tinted where submerged (the floating gait,
     both backends side by side, read back from the MP4) and dry in the air (the drop's start,

@@ -77,6 +77,7 @@ def test_components_have_names(domain, task):
     assert model.ncam >= 2
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("domain", "task"), TASKS)
 def test_task_conforms_to_spec(domain, task):
     env = suite.load(domain, task)
@@ -97,6 +98,7 @@ def test_task_conforms_to_spec(domain, task):
             assert isinstance(ts.discount, float) and 0.0 <= ts.discount <= 1.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("domain", "task"), TASKS)
 def test_environment_is_deterministic(domain, task):
     a = make_trajectory(domain, task, seed=0)
@@ -149,6 +151,7 @@ def test_observation_arrays_dont_share_memory(domain, task):
         assert not np.may_share_memory(arr, second.observation[name]), name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("domain", "task"), TASKS)
 def test_observations_dont_contain_constant_elements(domain, task):
     env = suite.load(domain, task)

@@ -16,6 +16,8 @@ import numpy as np
 import pytest
 
 pytest.importorskip("mujoco_warp", reason="needs the 'warp' extra (mujoco-warp, warp-lang)")
+# slow: warp compiles its kernels for the CPU device in each process (make test runs them)
+pytestmark = pytest.mark.slow
 
 import softsnake_mj  # noqa: E402
 from custom_model import Gait, SimulationError, scenarios  # noqa: E402

@@ -17,9 +17,14 @@ from softsnake_mj import MjcfOptions
 from softsnake_mj import warp as mjwarp
 from softsnake_mj.suite.soft_snake import TARGET_SPEEDS
 
-pytestmark = pytest.mark.skipif(
-    not mjwarp.available(), reason="the optional 'warp' extra (mujoco-warp, warp-lang) is missing"
-)
+# slow: warp compiles its kernels for the CPU device in each process (make test runs them)
+pytestmark = [
+    pytest.mark.skipif(
+        not mjwarp.available(),
+        reason="the optional 'warp' extra (mujoco-warp, warp-lang) is missing",
+    ),
+    pytest.mark.slow,
+]
 gymnasium = pytest.importorskip("gymnasium", reason="the optional 'gym' extra is missing")
 pytest.importorskip("softsnake_mj.gym")  # registers the SoftSnake ids every test makes
 

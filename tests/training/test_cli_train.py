@@ -26,6 +26,7 @@ def test_train_writes_a_checkpoint_and_resumes(tmp_path, capsys):
     assert "another configuration" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_train_crawl_learns_and_replays_on_the_reference_crawling(tmp_path, capsys):
     """``--task crawl``: the search runs on the crawl task (dry ground, the ground law), then
     the learnt policy's commands replay open-loop on the reference crawling on the same

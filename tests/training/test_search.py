@@ -26,6 +26,7 @@ def test_config_is_validated():
     assert TrainConfig(task="crawl_to_target", ground="native").crawls
 
 
+@pytest.mark.slow
 def test_resume_gives_the_uninterrupted_result(tmp_path):
     whole = train(TINY, tmp_path / "a")
     first = train(TrainConfig(**{**TINY.__dict__, "iterations": 1}), tmp_path / "b")
@@ -41,6 +42,7 @@ def test_resume_gives_the_uninterrupted_result(tmp_path):
     assert resumed.curve == whole.curve and resumed.evaluations == whole.evaluations == 6
 
 
+@pytest.mark.slow
 def test_another_config_in_the_folder_is_an_error(tmp_path):
     train(TINY, tmp_path)
     with pytest.raises(ValueError, match="another configuration"):
