@@ -21,9 +21,10 @@ demo: $(STAMP)
 # spinning threads, slow its small eigenvalue problems (the step derivation) a hundredfold.
 ONE_THREAD := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-# Everything: lint, then every test on $(JOBS) cores (CI runs this).
+# Everything: lint, then every test on $(JOBS) cores (CI runs this); tests of one xdist_group
+# (the Warp tests: warp compiles its kernels once per process) share a worker.
 test: lint
-	$(ONE_THREAD) $(BIN)/python -m pytest -q -n $(JOBS)
+	$(ONE_THREAD) $(BIN)/python -m pytest -q -n $(JOBS) --dist loadgroup
 
 # The edit loop: lint and the fast tier (tests not marked slow), on $(JOBS) cores.
 check: lint

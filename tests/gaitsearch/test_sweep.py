@@ -212,6 +212,7 @@ def test_dask_cluster_gives_the_rows_of_the_local_run(uninterrupted):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("warp")  # one process compiles warp's kernels (make test)
 def test_warp_executor_gives_the_rows_of_the_local_run_within_float32(uninterrupted):
     """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (the Warp
     executor's bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""

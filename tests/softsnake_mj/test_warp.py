@@ -16,8 +16,9 @@ import numpy as np
 import pytest
 
 pytest.importorskip("mujoco_warp", reason="needs the 'warp' extra (mujoco-warp, warp-lang)")
-# slow: warp compiles its kernels for the CPU device in each process (make test runs them)
-pytestmark = pytest.mark.slow
+# slow: warp compiles its kernels for the CPU device in each process (make test runs them, in
+# one process: the group)
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("warp")]
 
 import softsnake_mj  # noqa: E402
 from custom_model import Gait, SimulationError, scenarios  # noqa: E402

@@ -24,6 +24,7 @@ pytestmark = [
         reason="the optional 'warp' extra (mujoco-warp, warp-lang) is missing",
     ),
     pytest.mark.slow,
+    pytest.mark.xdist_group("warp"),  # one process compiles warp's kernels (make test)
 ]
 gymnasium = pytest.importorskip("gymnasium", reason="the optional 'gym' extra is missing")
 pytest.importorskip("softsnake_mj.gym")  # registers the SoftSnake ids every test makes
