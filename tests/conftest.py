@@ -8,3 +8,16 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")
 for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
+
+
+def pytest_collection_modifyitems(config, items) -> None:  # noqa: ANN001
+    """The Warp group first. Under ``make test`` (``--dist loadgroup``) one worker then starts
+    on it, which needs none of the reference's numba kernels, while the other compiles them
+    into the disk cache; the first worker loads them from there afterwards, so a clean clone
+    compiles the reference once instead of once per worker."""
+
+    def grouped(item) -> bool:  # noqa: ANN001
+        mark = item.get_closest_marker("xdist_group")
+        return mark is not None and "warp" in (mark.args or (mark.kwargs.get("name"),))
+
+    items[:] = [i for i in items if grouped(i)] + [i for i in items if not grouped(i)]

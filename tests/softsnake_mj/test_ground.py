@@ -102,6 +102,7 @@ def test_a_slid_chain_stops_after_v0_squared_over_2_mu_g(direction: str):
 
 
 # -- 3. rest --------------------------------------------------------------------------------------
+@pytest.mark.slow
 def test_a_chain_at_rest_stays_put():
     """The bent body at rest under held pressures (gait 1's at t = 0) moves less than 0.1 mm
     in 10 s. The reference's rest is not exactly the bent chain's (its arcs are split into
@@ -114,6 +115,7 @@ def test_a_chain_at_rest_stays_put():
 
 
 # -- 4. shallow water -----------------------------------------------------------------------------
+@pytest.mark.slow
 def test_in_shallow_water_the_ground_carries_the_statics_share():
     """Ground 6 mm below the surface, the volume law and the ground law acting: the chain's
     resting share of the weight on the ground is ``shallow_share`` (0.1407) within 1e-6, at
@@ -168,6 +170,7 @@ def _assert_cross_validated(ref: Trajectory, mj: Trajectory, share: float) -> No
         assert traj.ground_force[:, 2].mean() / weight == pytest.approx(share, abs=1e-4)
 
 
+@pytest.mark.slow
 def test_gait1_in_shallow_water_agrees_over_one_period():
     """One period of gait 1 in shallow water: the MuJoCo law path and the reference agree
     within the cross-validation's tolerances (``_assert_cross_validated``; measured head RMS
