@@ -7,7 +7,7 @@ and ``benchmarks/mujoco.py`` print them side by side for that reason); an instru
 does not move at all, so it compares per-step cost across commits and machines exactly. Each
 row: instructions per step, per simulated second (the step's count times steps per second),
 the ratio to the points' native model, the instruction rate a core would need for 100x real
-time (the issue's target for the native rows) and, for calibration, the same steps timed
+time (the native rows' target, docs/benchmarks.md) and, for calibration, the same steps timed
 here without valgrind (``mujoco.rollout`` of the same steps, best of REPEATS): the rate this
 machine delivered at that moment and the real-time factor it gave. What the count leaves
 out: cache misses and instruction-level parallelism (a wall-clock row can differ by their

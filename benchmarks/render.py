@@ -9,7 +9,7 @@ frames per second for:
   side-by-side pair (frames per second of the pair video);
 - live: a soft-snake ``swim`` environment stepped at 30 Hz with the gait-1 policy and
   rendered every step (simulation included).
-The issue's target is 20 frames per second at 640x480 for a single view.
+The target is 20 frames per second at 640x480 for a single view.
 """
 
 from __future__ import annotations

@@ -159,7 +159,7 @@ def test_native_drop_floats_at_the_depth_with_support_equal_to_weight():
 
 @pytest.mark.parametrize("mode", ["heave", "roll"])
 def test_native_small_motion_frequencies(mode: str):
-    """Within 10 % (the issue's MuJoCo bound): the stiffnesses are the waterplane's (the
+    """Within 10 % (the MuJoCo bound of docs/volume.md): the stiffnesses are the waterplane's (the
     support actuators are exact springs; the contacts before them were softer, measured
     -0.2 % heave, -1.1 % roll)."""
     d = floating_depth(UNDAMPED)
