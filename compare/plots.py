@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
@@ -77,72 +79,73 @@ def signals(ref: Trajectory, mj: Trajectory) -> Figure:
     return fig
 
 
-def water_force(ref: Trajectory, mj: Trajectory, weight: float) -> Figure:
-    """Total vertical and horizontal water force and the submerged point count against time."""
+def _force_against_time(
+    ref: Trajectory,
+    mj: Trajectory,
+    weight: float,
+    force: str,
+    names: tuple[str, str],
+    ylabel: str,
+    lower: Callable[[Trajectory], np.ndarray | None],
+    lower_label: str,
+) -> Figure:
+    """Two panels against time: the vertical and horizontal totals of the Trajectory field
+    ``force`` (``names``: their legend words) beside the weight, clipped to 4 W when a peak
+    (a splash, an impact) exceeds it, and ``lower(traj)`` below."""
     fig = Figure(figsize=(7.5, 5.2))
     axes = fig.subplots(2, 1, sharex=True)
     for traj in (ref, mj):
         c = COLOURS[traj.backend]
-        f = traj.water_force
-        axes[0].plot(traj.t, f[:, 2], color=c, lw=1.2, label=f"F_z, {_label(traj)}")
+        f = getattr(traj, force)
+        axes[0].plot(traj.t, f[:, 2], color=c, lw=1.2, label=f"{names[0]}, {_label(traj)}")
         axes[0].plot(
             traj.t,
             np.hypot(f[:, 0], f[:, 1]),
             color=c,
             lw=0.8,
             ls=":",
-            label=f"|F_xy|, {_label(traj)}",
+            label=f"{names[1]}, {_label(traj)}",
         )
-        axes[1].plot(traj.t, traj.n_submerged, color=c, lw=1, label=_label(traj))
+        values = lower(traj)
+        if values is not None:
+            axes[1].plot(traj.t, values, color=c, lw=1, label=_label(traj))
     axes[0].axhline(weight, color="k", lw=0.8, ls="--", label=f"weight {weight:.3f} N")
-    top = max(ref.water_force[:, 2].max(), mj.water_force[:, 2].max())
-    if top > 4 * weight:  # a splash: show the balance, not only the peak
+    top = max(getattr(ref, force)[:, 2].max(), getattr(mj, force)[:, 2].max())
+    if top > 4 * weight:  # show the balance, not only the peak
         axes[0].set_ylim(-0.1 * weight, 4 * weight)
-        axes[0].set_title(f"peak F_z {top:.1f} N clipped", fontsize=8)
-    axes[0].set_ylabel("water force [N]")
-    axes[1].set_ylabel("submerged points")
+        axes[0].set_title(f"peak {names[0]} {top:.1f} N clipped", fontsize=8)
+    axes[0].set_ylabel(ylabel)
+    axes[1].set_ylabel(lower_label)
     axes[1].set_xlabel("t [s]")
     axes[0].legend(fontsize=7)
     axes[1].legend(fontsize=7)
     for ax in axes:
         ax.grid(alpha=0.3)
     return fig
+
+
+def water_force(ref: Trajectory, mj: Trajectory, weight: float) -> Figure:
+    """Total vertical and horizontal water force and the submerged point count against time."""
+    return _force_against_time(
+        ref, mj, weight, "water_force", ("F_z", "|F_xy|"), "water force [N]",
+        lambda traj: traj.n_submerged, "submerged points",
+    )  # fmt: skip
+
+
+def _loaded_percent(traj: Trajectory) -> np.ndarray | None:
+    """The share of the contacts with a normal force > 0 [%] per sample (None: no contacts)."""
+    if traj.contact_normal is None:
+        return None
+    return 100 * (traj.contact_normal > 0).sum(axis=1) / traj.contact_normal.shape[1]
 
 
 def ground_force(ref: Trajectory, mj: Trajectory, weight: float) -> Figure:
     """Total normal ground force and |friction| against time, and the contacts carrying load
     (the contact slices or spheres with a normal force > 0)."""
-    fig = Figure(figsize=(7.5, 5.2))
-    axes = fig.subplots(2, 1, sharex=True)
-    for traj in (ref, mj):
-        c = COLOURS[traj.backend]
-        f = traj.ground_force
-        axes[0].plot(traj.t, f[:, 2], color=c, lw=1.2, label=f"N, {_label(traj)}")
-        axes[0].plot(
-            traj.t,
-            np.hypot(f[:, 0], f[:, 1]),
-            color=c,
-            lw=0.8,
-            ls=":",
-            label=f"|friction|, {_label(traj)}",
-        )
-        if traj.contact_normal is not None:
-            loaded = (traj.contact_normal > 0).sum(axis=1)
-            share = loaded / traj.contact_normal.shape[1]
-            axes[1].plot(traj.t, 100 * share, color=c, lw=1, label=_label(traj))
-    axes[0].axhline(weight, color="k", lw=0.8, ls="--", label=f"weight {weight:.3f} N")
-    top = max(ref.ground_force[:, 2].max(), mj.ground_force[:, 2].max())
-    if top > 4 * weight:  # an impact: show the support, not only the peak
-        axes[0].set_ylim(-0.1 * weight, 4 * weight)
-        axes[0].set_title(f"peak N {top:.1f} N clipped", fontsize=8)
-    axes[0].set_ylabel("ground force [N]")
-    axes[1].set_ylabel("contacts loaded [%]")
-    axes[1].set_xlabel("t [s]")
-    axes[0].legend(fontsize=7)
-    axes[1].legend(fontsize=7)
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    return fig
+    return _force_against_time(
+        ref, mj, weight, "ground_force", ("N", "|friction|"), "ground force [N]",
+        _loaded_percent, "contacts loaded [%]",
+    )  # fmt: skip
 
 
 def contact_map(ref: Trajectory, mj: Trajectory, index: int = -1) -> Figure:

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .conventions import cross
-from .kinematics import SliceState, split_global_xi
+from .kinematics import SliceState, slice_lengths, split_global_xi
 from .params import SnakeParams
 from .water.base import WetSamples
 from .water.volume import VolumeForces, VolumeLaw
@@ -67,8 +67,7 @@ class HullSlices:
 
     def lengths(self, q_all: np.ndarray) -> np.ndarray:
         """ds (S,) [m]: each slice's share of its module's current length."""
-        length = self.params.rest_length + 0.5 * (q_all[6::2] + q_all[7::2])
-        return self.weight * length[self.module]
+        return slice_lengths(self.params, self.weight, self.module, q_all)
 
     def state(self, slices: SliceState, q_all: np.ndarray) -> HullState:
         """Samples and forces at the slices' kinematics (``slices`` at :attr:`xi`)."""

@@ -194,6 +194,15 @@ def split_global_xi(xi: np.ndarray, n_modules: int) -> tuple[np.ndarray, np.ndar
     return module, xi - module
 
 
+def slice_lengths(
+    params: SnakeParams, weight: np.ndarray, module: np.ndarray, q_all: np.ndarray
+) -> np.ndarray:
+    """ds (S,) [m]: each slice's share ``weight`` of its module's (``module``) current length
+    L0 + (l1 + l2) / 2, the hull slices' and the ground's tube contacts' alike."""
+    _, extension = bend_extension(q_all[6::2], q_all[7::2], params.radius)
+    return weight * (params.rest_length + extension)[module]
+
+
 def check_pose(q_all: np.ndarray, params: SnakeParams) -> None:
     """Raise KinematicsError for a pose outside the model's domain."""
     q = q_all.tolist()

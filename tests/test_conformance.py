@@ -41,6 +41,7 @@ from softsnake_mj import MjcfOptions
 from softsnake_mj.law import chain, slices, tables
 from softsnake_mj.model.root import joint_addresses
 from softsnake_mj.simulate import SnakeModel
+from tests.softsnake_mj.test_law_kernel import law_qfrc
 
 RTOL = 1e-10
 WETNESS = ("dry", "partly", "fully")
@@ -216,24 +217,6 @@ def _mujoco_state(rng: np.random.Generator, snake: SnakeModel, wetness: str) -> 
     mujoco.mj_forward(snake.model, d)
 
 
-def _law_qfrc(snake: SnakeModel) -> np.ndarray:
-    """What the callback adds to qfrc_passive at the state: with the tables' law, less with
-    the law switched off (the model's own passive forces)."""
-    m, d = snake.model, snake.data
-    tab = tables.find(m)
-    mujoco.mj_forward(m, d)
-    with_law = d.qfrc_passive.copy()
-    code = tab[tables.S_LAW]
-    tab[tables.S_LAW] = -1.0
-    try:
-        mujoco.mj_forward(m, d)
-        without = d.qfrc_passive.copy()
-    finally:
-        tab[tables.S_LAW] = code
-        mujoco.mj_forward(m, d)
-    return with_law - without
-
-
 def mujoco_points(rng: np.random.Generator, wetness: str) -> list[Pair]:
     """The callback's generalised force against the oracle's point forces at the kernel's skin
     points (its readout), shared by each ring's two links with the weights (1 - f, f) and
@@ -256,7 +239,7 @@ def mujoco_points(rng: np.random.Generator, wetness: str) -> list[Pair]:
             k, f = ring_k[i // ns], ring_f[i // ns]
             for b, share in ((body[k], 1 - f), (body[k + 1], f)):
                 mujoco.mj_applyFT(m, d, share * oracle.force[i], np.zeros(3), x[i], b, expected)
-        pairs.append(("generalised force", _law_qfrc(snake), expected))
+        pairs.append(("generalised force", law_qfrc(snake), expected))
         force, wet = snake.readout.point_forces(x, v)
         pairs += [("readout force", force, oracle.force), ("submerged", wet, oracle.submerged)]
     return pairs

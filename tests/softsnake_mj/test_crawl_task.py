@@ -28,6 +28,7 @@ from softsnake_mj.suite.soft_snake import (
     TARGET_SPEEDS,
     start_scenario,
 )
+from tests.softsnake_mj.test_suite_rewards import episode_fraction
 
 SHORT = 0.5  # s: 15 control steps
 WEIGHT = SnakeParams().n_modules * SnakeParams().module_mass * SnakeParams().gravity  # 2.943 N
@@ -48,16 +49,6 @@ def _wave(omega: float, delta: float, actuator_phase: float):
         return env.task.action_from_pressures(p)
 
     return policy
-
-
-def _fraction(env, policy) -> float:
-    """Return / maximum return (the number of steps) of one episode."""
-    ts, total, n = env.reset(), 0.0, 0
-    while not ts.last():
-        ts = env.step(policy(env))
-        total += ts.reward
-        n += 1
-    return total / n
 
 
 @pytest.mark.parametrize("task", ["crawl", "crawl_to_target"])
@@ -214,7 +205,7 @@ def test_random_policy_earns_under_ten_percent():
     for seed in range(3):
         env.task.random.seed(seed)
         rng = np.random.default_rng(seed)
-        assert _fraction(env, lambda e, r=rng: r.uniform(-1.0, 1.0, 6)) < 0.10
+        assert episode_fraction(env, lambda e, r=rng: r.uniform(-1.0, 1.0, 6)) < 0.10
 
 
 @pytest.mark.slow
@@ -225,10 +216,10 @@ def test_the_target_wave_earns_most_of_the_maximum(ground):
     gait 2 (omega = 0.5 rad/s, delta = pi/3: 3.9 mm/s under the law) a small fraction, random
     actions less (measured 0.06 and 0.03; docs/suite.md)."""
     env = _load(ground=ground, time_limit=30.0, heading_range=0.0)
-    fast = _fraction(env, _wave(*CRAWL_TARGET_GAITS[ground]))
-    gait2 = _fraction(env, _wave(0.5, math.pi / 3, math.pi))
+    fast = episode_fraction(env, _wave(*CRAWL_TARGET_GAITS[ground]))
+    gait2 = episode_fraction(env, _wave(0.5, math.pi / 3, math.pi))
     rng = np.random.default_rng(0)
-    rand = _fraction(env, lambda e: rng.uniform(-1.0, 1.0, 6))
+    rand = episode_fraction(env, lambda e: rng.uniform(-1.0, 1.0, 6))
     assert fast > 0.7
     assert rand < gait2 < fast
 

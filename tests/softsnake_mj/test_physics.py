@@ -17,6 +17,7 @@ from softsnake_mj.model.assemble import probe_model
 from softsnake_mj.model.root import joint_addresses
 from softsnake_mj.simulate import SnakeModel
 from softsnake_mj.water.coefficients import VERTICAL_DRAG_FRACTION
+from tests.softsnake_mj.test_law_kernel import law_qfrc
 
 REST_PRESSURES = (3.0, 0.0, 2.4, 0.6, 0.5, 2.0)  # bar: the largest bend and two others
 
@@ -115,24 +116,6 @@ def _swimming_snake(water: str, seconds: float = 0.6) -> SnakeModel:
     return snake
 
 
-def _law_qfrc(snake: SnakeModel) -> np.ndarray:
-    """What the law's callback adds to qfrc_passive at the state (with the law, less with the
-    tables' law switched off)."""
-    m, d = snake.model, snake.data
-    tab = tables.find(m)
-    mujoco.mj_forward(m, d)
-    with_law = d.qfrc_passive.copy()
-    code = tab[tables.S_LAW]
-    tab[tables.S_LAW] = -1.0
-    try:
-        mujoco.mj_forward(m, d)
-        without = d.qfrc_passive.copy()
-    finally:
-        tab[tables.S_LAW] = code
-        mujoco.mj_forward(m, d)
-    return with_law - without
-
-
 def test_points_forces_follow_the_law() -> None:
     """Mid-swim, the per-point forces are SPEC 4 on the points' positions and velocities
     (evaluated here independently), the generalised force MuJoCo receives on the free joint
@@ -158,7 +141,7 @@ def test_points_forces_follow_the_law() -> None:
     assert np.abs(force[:, :2]).max() > 1e-6  # the swimming drag is non-zero
     # The applied generalised force on the free joint: the same total force and moment (the
     # free joint has no spring or damper, so its passive force is the law's alone).
-    qfrc = _law_qfrc(snake)
+    qfrc = law_qfrc(snake)
     root = m.jnt_bodyid[0]
     np.testing.assert_allclose(qfrc[:3], force.sum(0), rtol=1e-10, atol=1e-14)
     moment = d.xmat[root].reshape(3, 3) @ qfrc[3:6]

@@ -17,7 +17,7 @@ from softsnake_mj.suite.soft_snake import TARGET_GAITS, TARGET_SPEEDS, rate_fact
 pytestmark = pytest.mark.slow
 
 
-def _fraction(env, policy) -> float:
+def episode_fraction(env, policy) -> float:
     """Return / maximum return (the number of steps) of one episode."""
     ts, total, n = env.reset(), 0.0, 0
     while not ts.last():
@@ -53,7 +53,7 @@ def test_random_policy_earns_under_ten_percent(task, law, water):
     (max 3.7 %) and 0.6 %. The bound is 10 %."""
     kwargs = {"random": 1, "law": law, "water": water}
     env = suite.load("soft_snake", task, task_kwargs=kwargs)
-    assert _fraction(env, _random(1)) < 0.10
+    assert episode_fraction(env, _random(1)) < 0.10
 
 
 @pytest.mark.parametrize("law", ["points", "volume"])
@@ -65,8 +65,11 @@ def test_good_gaits_earn_what_random_actions_cannot(law):
     kwargs = {"random": 0, "heading_range": 0.0, "law": law, "water": "law"}
     env = suite.load("soft_snake", "swim", task_kwargs=kwargs)
     assert env.task.target_speed == TARGET_SPEEDS[(law, "law")]
-    fast, gait1 = _fraction(env, _wave(*TARGET_GAITS[law])), _fraction(env, _wave(0.5))
-    rand = _fraction(env, _random(0))
+    fast, gait1 = (
+        episode_fraction(env, _wave(*TARGET_GAITS[law])),
+        episode_fraction(env, _wave(0.5)),
+    )
+    rand = episode_fraction(env, _random(0))
     assert fast > 0.7
     assert rand < gait1 < fast
 
