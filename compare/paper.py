@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import multiprocessing
+import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -167,7 +169,24 @@ def run_job(
     previous report (or none), never a half-written one. Trajectories are written as they
     finish, each atomically.
     """
-    out = Path(out)
+    videos = None  # with two cores or more, each study's video renders while the next run
+    if job.videos:
+        fps = job.video_fps or (GROUND_VIDEO_FPS if job.terrain == "ground" else None)
+        videos = VideoJob(out, fps, log, background=usable_cores() > 1, progress=progress)
+    try:
+        return _run_job(job, Path(out), progress, log, videos)
+    finally:
+        if videos is not None:
+            videos.close()
+
+
+def _run_job(
+    job: Job,
+    out: Path,
+    progress: bool,
+    log: Callable[[str], None],
+    videos: VideoJob | None,
+) -> tuple[CrossValidation, dict[str, Path]]:
     cv = CrossValidation()
     refs: dict[str, tuple[Scenario, Trajectory]] = {}
     written: dict[str, Path] = {}
@@ -187,6 +206,8 @@ def run_job(
             report = compare_backends(scenario, options, reference=ref, progress=progress)
             report.wall["reference"] = wall
             cv.reports.append(report)
+            if videos is not None:
+                videos.add(name, report.reference, report.mujoco)
             if job.save_trajectories:
                 stem = f"{name}-mujoco-{'ground-' if ground else ''}{mode}"
                 written[stem] = report.mujoco.save(out / "trajectories" / f"{stem}.npz")
@@ -224,9 +245,8 @@ def run_job(
             max_evaluations=job.calibration_evaluations,
             progress=progress,
         )
-    if job.videos:
-        fps = job.video_fps or (GROUND_VIDEO_FPS if ground else None)
-        cv.videos = render_videos(cv, out, progress, log, fps)
+    if videos is not None:
+        cv.videos = videos.result()
         written.update({f"video {k}": out / v for k, v in cv.videos.items()})
     log("[report] writing ...")
     html = page.render(cv)
@@ -252,27 +272,86 @@ def _ground_extras(
         log(f"[refinement] {cv.refinement.verdict()}")
 
 
-def render_videos(
-    cv: CrossValidation,
+def usable_cores() -> int:
+    """The cores this process may run on (its CPU affinity, else the machine's count)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+class VideoJob:
+    """One side-by-side video (reference | MuJoCo) per study, of its first water model (or
+    ground path), at ``fps`` frames per second (None: ``render_video``'s default), written
+    under ``out/videos/``.
+
+    With ``background=True`` each study's video renders in a child process (``spawn``: a
+    fresh off-screen GL context) from the moment :meth:`add` hands it over, while the caller
+    runs the next studies; :meth:`result` waits for all of them. Rendering is the main job's
+    largest single cost (about half of ``softsnake paper`` on a CPU renderer). Progress bars
+    are shown for foreground rendering only (two processes would interleave them); a failure
+    in the child is raised by :meth:`result`.
+    """
+
+    def __init__(
+        self,
+        out: Path,
+        fps: float | None,
+        log: Callable[[str], None],
+        *,
+        background: bool,
+        progress: bool = True,
+    ) -> None:
+        self._out, self._fps, self._log, self._progress = Path(out), fps, log, progress
+        self._queued: list[tuple[str, Trajectory, Trajectory]] = []
+        self._pending: list = []
+        self._pool = multiprocessing.get_context("spawn").Pool(1) if background else None
+
+    def add(self, name: str, reference: Trajectory, mujoco: Trajectory) -> None:
+        """Queue the video of study ``name`` (a study's later reports add nothing)."""
+        if any(q[0] == name for q in self._queued):
+            return
+        self._queued.append((name, reference, mujoco))
+        where = "in the background" if self._pool is not None else "at the end"
+        self._log(f"[video] videos/{name}.mp4 ({math.ceil(reference.t[-1])} s), {where}")
+        if self._pool is not None:
+            args = ([self._queued[-1]], self._out, self._fps, False)
+            self._pending.append(self._pool.apply_async(render_pairs, args))
+
+    def result(self) -> dict[str, str]:
+        """The videos' file names (relative to ``out``) by study, once all are written."""
+        if self._pool is None:
+            return render_pairs(self._queued, self._out, self._fps, self._progress)
+        videos = {}
+        for pending in self._pending:
+            videos.update(pending.get())
+        self._pool.close()
+        self._pool.join()
+        self._pool = None
+        return videos
+
+    def close(self) -> None:
+        """Stop a background render that is still running (after an error or an interrupt:
+        the videos are then not written)."""
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool = None
+
+
+def render_pairs(
+    sources: Sequence[tuple[str, Trajectory, Trajectory]],
     out: Path,
+    fps: float | None,
     progress: bool,
-    log: Callable[[str], None],
-    fps: float | None = None,
 ) -> dict[str, str]:
-    """One side-by-side video (reference | MuJoCo) per study, first water model (or ground
-    path), at ``fps`` frames per second (None: ``render_video``'s default); file names
-    relative to ``out``."""
+    """Render ``(name, reference, mujoco)`` side by side to ``out/videos/<name>.mp4`` each;
+    returns the file names relative to ``out`` by name."""
     from softsnake_mj.render import render_video
 
+    extra = {} if fps is None else {"fps": fps}
     videos = {}
-    done = set()
-    for r in cv.reports:
-        if r.scenario.name in done:
-            continue
-        done.add(r.scenario.name)
-        rel = f"videos/{r.scenario.name}.mp4"
-        log(f"[video] {rel} ({math.ceil(r.reference.t[-1])} s of simulation) ...")
-        extra = {} if fps is None else {"fps": fps}
-        render_video((r.reference, r.mujoco), out / rel, progress=progress, **extra)
-        videos[r.scenario.name] = rel
+    for name, ref, mj in sources:
+        rel = f"videos/{name}.mp4"
+        render_video((ref, mj), Path(out) / rel, progress=progress, **extra)
+        videos[name] = rel
     return videos

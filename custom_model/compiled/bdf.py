@@ -14,6 +14,11 @@ here, ``brentq`` there: both to a few ulps of t).
 
 Python is paid only between calls: :func:`advance` runs up to ``max_steps`` steps and returns,
 so a caller can show progress; the whole state lives in a :class:`BdfState`.
+
+The step's parts (:func:`initial_step`, :func:`step`, :func:`solve_step`, :func:`newton`) are
+inlined into :func:`start` and :func:`advance` in numba's IR (``inline="always"``): every
+separately compiled kernel emits its own machine code for all it calls, so each level of
+calls kept apart would add a compilation of the right-hand side and Jacobian below it.
 """
 
 from __future__ import annotations
@@ -131,7 +136,7 @@ def dense(s: BdfState, tq: float, out: np.ndarray) -> None:
             out[k] += s.D[i + 1, k] * p
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def newton(
     model: Model, buf: Buffers, s: BdfState, t_new: float, c: float, tol: float
 ) -> tuple[bool, int, int]:
@@ -190,7 +195,7 @@ def predict(s: BdfState, order: int, atol: float, rtol: float) -> None:
         psi[k] = acc / ALPHA[order]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def solve_step(
     model: Model, buf: Buffers, s: BdfState, t_new: float, h: float, order: int, tol: float,
     current_jac: bool,
@@ -227,7 +232,7 @@ def rescale(s: BdfState, order: int, h_abs: float, new_h_abs: float) -> float:
     return new_h_abs
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def step(
     model: Model, buf: Buffers, s: BdfState, rtol: float, atol: float, max_step: float,
     t_bound: float, tol: float, t_fail: np.ndarray,
@@ -316,7 +321,7 @@ def accept(
     s.st[LU_OK] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def initial_step(
     model: Model, buf: Buffers, s: BdfState, t0: float, t_bound: float, rtol: float,
     atol: float, max_step: float,

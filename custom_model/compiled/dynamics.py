@@ -17,6 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 from numba import njit
+from numba.core import types
+from numba.experimental import structref
 
 from . import water as wlaw
 from .contacts import Contacts, ContactWork, contact_generalised, contact_state, contact_stiffness
@@ -44,7 +46,12 @@ class Body(NamedTuple):
 
 
 class Model(NamedTuple):
-    """Everything the compiled right-hand side reads (immutable) ..."""
+    """Everything the compiled right-hand side reads (immutable) ...
+
+    The kernels that take a whole model and its buffers (``rhs``, ``jacobian``, the BDF's
+    ``start``/``advance``, ``sample_outputs``) receive the heap copies of :func:`pack`,
+    which read field by field like the tuples.
+    """
 
     geo: Geometry
     body: Body
@@ -67,6 +74,45 @@ class Buffers(NamedTuple):
     kq: np.ndarray  # (N, N)
     cv: np.ndarray  # (N, N)
     info: np.ndarray  # (4,) status, time, value, index
+
+
+@structref.register
+class _ModelType(types.StructRef):
+    pass
+
+
+@structref.register
+class _BuffersType(types.StructRef):
+    pass
+
+
+class ModelRef(structref.StructRefProxy):
+    """A :class:`Model` on the heap (numba structref): kernels take it as one pointer."""
+
+
+class BuffersRef(structref.StructRefProxy):
+    """A :class:`Buffers` on the heap; its arrays are the tuple's own (shared memory)."""
+
+
+structref.define_constructor(ModelRef, _ModelType, list(Model._fields))
+structref.define_boxing(_ModelType, ModelRef)
+structref.define_constructor(BuffersRef, _BuffersType, list(Buffers._fields))
+structref.define_boxing(_BuffersType, BuffersRef)
+
+
+@njit(cache=True)
+def pack(m: Model, b: Buffers) -> tuple[ModelRef, BuffersRef]:
+    """The heap copies of ``m`` and ``b`` that the kernels take.
+
+    numba passes a structref as one pointer, where a tuple of ~60 arrays goes leaf by leaf
+    through every call: a kernel taking the two tuples costs ~1.5 s to compile even when it
+    does nothing (docs/reference-speed.md, "Compile time"). The arrays are shared, not
+    copied: what the kernels write into the buffers is read back from ``b``.
+    """
+    return (
+        ModelRef(m.geo, m.body, m.wat, m.gait, m.n_rings, m.ground),
+        BuffersRef(b.ws, b.sk, b.hw, b.cw, b.M, b.h, b.p, b.kq, b.cv, b.info),
+    )
 
 
 @njit(cache=True)
@@ -132,7 +178,7 @@ def inertial_forces(body: Body, geo: Geometry, ws: Work, h: np.ndarray) -> None:
             h[k] -= jv[k, 0] * t0 + jv[k, 1] * t1 + jv[k, 2] * t2 + b0 * r0 + b1 * r1 + b2 * r2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # into rhs, its only caller: one compilation less
 def terms(model: Model, buf: Buffers, t: float, q: np.ndarray, qd: np.ndarray) -> int:
     """Fill buf.M and buf.h (M Q'' = h) at one state; returns a status code."""
     st = pose_status(q, model.geo, buf.info)

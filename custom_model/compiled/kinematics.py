@@ -353,7 +353,7 @@ def slice_velocities(q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work) -> 
         ws.al[s, 2] = b2 - rate * swe[2]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # into its callers (see bdf's docstring)
 def evaluate(
     q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work, with_vel: bool, with_jac: bool
 ) -> None:

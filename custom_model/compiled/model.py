@@ -28,7 +28,7 @@ from ..water.registry import WATER_LAWS
 from ..water.volume import VERTICAL_LIMIT
 from . import bdf
 from .contacts import Contacts, make_contact_work
-from .dynamics import NONFINITE, SINGULAR, Body, Buffers, Model, jacobian, rhs
+from .dynamics import NONFINITE, SINGULAR, Body, Buffers, Model, jacobian, pack, rhs
 from .gaits import CONSTANT, WAVE, Pressures
 from .ground_law import GROUND_VERTICAL, ground_coeffs
 from .hull import Hull, make_hull_work
@@ -222,6 +222,7 @@ class CompiledModel(ReferenceModel):
         if why is not None:
             raise ValueError(f"the compiled path cannot run this scenario: {why}")
         self.kernel, self.buffers = build(self)
+        self.refs = pack(self.kernel, self.buffers)  # what the kernels take (one pointer each)
 
     def _check(self, status: int, t: float) -> None:
         if status != 0:
@@ -230,13 +231,13 @@ class CompiledModel(ReferenceModel):
     def rhs(self, t: float, y: np.ndarray) -> np.ndarray:
         self.nfev += 1
         out = np.empty(2 * self.n)
-        self._check(rhs(self.kernel, self.buffers, float(t), np.asarray(y, float), out), t)
+        self._check(rhs(*self.refs, float(t), np.asarray(y, float), out), t)
         return out
 
     def jacobian(self, t: float, y: np.ndarray) -> np.ndarray:
         self.njev += 1
         out = np.empty((2 * self.n, 2 * self.n))
-        self._check(jacobian(self.kernel, self.buffers, float(t), np.asarray(y, float), out), t)
+        self._check(jacobian(*self.refs, float(t), np.asarray(y, float), out), t)
         return out
 
     def sampled_pressures(self, t: np.ndarray) -> np.ndarray:
@@ -274,9 +275,7 @@ class CompiledModel(ReferenceModel):
             "contact_normal": np.empty((T, n_c)),
             "contact_friction": np.empty((T, n_c, 3)),
         }
-        bad = sample_outputs(
-            self.kernel, self.buffers, t, y, *out.values(), *slices.values(), *contacts.values()
-        )
+        bad = sample_outputs(*self.refs, t, y, *out.values(), *slices.values(), *contacts.values())
         if bad >= 0:
             self._check(int(self.buffers.info[0]), float(t[bad]))
         out["pressure"] = self.sampled_pressures(t)
@@ -321,14 +320,12 @@ def integrate_compiled(
     bar = SimulationProgress(scenario.duration, f"reference {scenario.name}", progress)
     start = time.perf_counter()
     try:
-        st = bdf.start(
-            model.kernel, model.buffers, state, y0, 0.0, scenario.duration, *args, t_fail
-        )
+        st = bdf.start(*model.refs, state, y0, 0.0, scenario.duration, *args, t_fail)
         if st == bdf.OK:
             st = bdf.RUNNING
         while st == bdf.RUNNING:
             st = bdf.advance(
-                model.kernel, model.buffers, state, scenario.duration, *args, t_eval,
+                *model.refs, state, scenario.duration, *args, t_eval,
                 STEPS_PER_CALL if progress else 1 << 40, t_fail,
             )  # fmt: skip
             bar.update(float(state.st[bdf.T]))

@@ -150,7 +150,7 @@ def skin_generalised(wat: Water, geo: Geometry, ws: Work, n_rings: int, h: np.nd
             h[k] += jw[k, 0] * m0 + jw[k, 1] * m1 + jw[k, 2] * m2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # into rhs and jacobian (see bdf's docstring)
 def generalised_force(
     wat: Water, geo: Geometry, ws: Work, hw: HullWork, n_rings: int, h: np.ndarray,
     info: np.ndarray,
@@ -192,7 +192,7 @@ def add_points_stiffness(
             kq[k, l] += kz * j2 * jp[l, 2]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # into rhs and jacobian (see bdf's docstring)
 def stiffness_terms(
     wat: Water, geo: Geometry, ws: Work, sk: Skin, hw: HullWork, n_rings: int, kq: np.ndarray,
     cv: np.ndarray, info: np.ndarray,

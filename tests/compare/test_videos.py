@@ -1,0 +1,54 @@
+"""The main job's videos (``compare.paper.VideoJob``): rendered in a child process while the
+job goes on, they are the same frames as rendered in the job's own process; a child's failure
+reaches the caller."""
+
+from __future__ import annotations
+
+import imageio_ffmpeg
+import numpy as np
+import pytest
+
+import softsnake_mj
+from compare.paper import VideoJob
+from custom_model import scenarios, simulate
+
+FPS = 10.0  # frames per second: 0.3 s of gait 1 is 3 frames
+
+
+@pytest.fixture(scope="module")
+def pair():
+    scenario = scenarios.gait1(duration=0.3)
+    return simulate(scenario), softsnake_mj.simulate(scenario)
+
+
+def frames(path) -> list[np.ndarray]:
+    gen = imageio_ffmpeg.read_frames(str(path))
+    w, h = next(gen)["size"]
+    return [np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in gen]
+
+
+@pytest.mark.slow
+def test_background_videos_are_the_foreground_frames(pair, tmp_path):
+    logs = []
+    written = {}
+    for background in (False, True):
+        job = VideoJob(tmp_path / str(background), FPS, logs.append, background=background)
+        job.add("gait1", *pair)
+        job.add("gait1", *pair)  # a study's second report (its other water) adds nothing
+        assert job.result() == {"gait1": "videos/gait1.mp4"}
+        written[background] = frames(tmp_path / str(background) / "videos" / "gait1.mp4")
+    assert len(logs) == 2 and "in the background" in logs[1]
+    assert len(written[True]) == len(written[False]) == 3
+    for a, b in zip(written[True], written[False], strict=True):
+        # The same renderer and encoder on the same frames: the decoded videos are equal.
+        assert np.array_equal(a, b)
+
+
+@pytest.mark.slow
+def test_a_failure_in_the_child_is_raised_by_result(pair, tmp_path):
+    job = VideoJob(tmp_path, -1.0, lambda s: None, background=True)  # fps out of range
+    job.add("gait1", *pair)
+    with pytest.raises(ValueError, match="fps must be a number"):
+        job.result()
+    job.close()
+    assert not (tmp_path / "videos" / "gait1.mp4").exists()
