@@ -7,12 +7,14 @@ JOBS ?= 2
 
 .PHONY: demo test check lint format bench clean
 
-# uv installs the wheels in parallel and compiles no bytecode up front (11 s here against pip's
-# 51 s); pip does the same work where uv cannot be installed.
+# uv installs the wheels and compiles their bytecode in parallel (21 s here against pip's 51 s;
+# the bytecode matters where PYTHONDONTWRITEBYTECODE is set: each process would recompile its
+# imports, ~5 s); pip does the same work where uv cannot be installed.
 $(STAMP): pyproject.toml
 	test -d $(VENV) || $(PY) -m venv $(VENV)
-	($(BIN)/python -m pip install --quiet uv && $(BIN)/uv pip install --quiet --python $(BIN)/python -e ".[dev]") \
-		|| $(BIN)/python -m pip install --quiet --no-compile -e ".[dev]"
+	($(BIN)/python -m pip install --quiet uv && $(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python \
+		-e ".[dev]") \
+		|| $(BIN)/python -m pip install --quiet -e ".[dev]"
 	touch $(STAMP)
 
 # The main job: the paper's three studies on both backends, cross-validated; report in out/.
