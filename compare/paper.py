@@ -290,7 +290,8 @@ class VideoJob:
     runs the next studies; :meth:`result` waits for all of them. Rendering is the main job's
     largest single cost (about half of ``softsnake paper`` on a CPU renderer). Progress bars
     are shown for foreground rendering only (two processes would interleave them); a failure
-    in the child is raised by :meth:`result`.
+    in the child is raised by :meth:`result`. The child first loads MuJoCo's law kernels
+    (:func:`load_law_kernels`), which the caller's first MuJoCo run then finds compiled.
     """
 
     def __init__(
@@ -305,7 +306,10 @@ class VideoJob:
         self._out, self._fps, self._log, self._progress = Path(out), fps, log, progress
         self._queued: list[tuple[str, Trajectory, Trajectory]] = []
         self._pending: list = []
-        self._pool = multiprocessing.get_context("spawn").Pool(1) if background else None
+        self._pool = None
+        if background:
+            ctx = multiprocessing.get_context("spawn")
+            self._pool = ctx.Pool(1, initializer=load_law_kernels)
 
     def add(self, name: str, reference: Trajectory, mujoco: Trajectory) -> None:
         """Queue the video of study ``name`` (a study's later reports add nothing)."""
@@ -336,6 +340,13 @@ class VideoJob:
         if self._pool is not None:
             self._pool.terminate()
             self._pool = None
+
+
+def load_law_kernels() -> None:
+    """Import MuJoCo's law callback, which loads its kernels from numba's disk cache or, on a
+    machine's first run, compiles them into it (~15 s): started in the video process while
+    the main job compiles the reference's kernels, the two compilations overlap."""
+    from softsnake_mj.law import kernel  # noqa: F401
 
 
 def render_pairs(
