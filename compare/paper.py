@@ -27,7 +27,12 @@ from .report import CrossValidation, compare_backends, run_reference
 STUDIES = ("drop", "gait1", "gait2")
 TERRAINS = ("water", "ground")  # Job.terrain: the swimming studies, or the crawling ones
 TERRAIN_STUDIES = {"water": STUDIES, "ground": CRAWL_STUDIES}
-GROUND_VIDEO_FPS = 15.0  # a 3.6 mm/s crawl moves 0.24 mm between frames
+# Frames per second of the job's videos (Job.video_fps: None). The gaits are slow: a wave of
+# the paper has a 12.6 s period (190 frames a period at 15 fps) and a 3.6 mm/s crawl moves 0.24
+# mm a frame; a drop lands within a few tenths of a second. The frames are the job's largest
+# cost (a CPU renderer: ~14 ms a side-by-side frame).
+GAIT_VIDEO_FPS = 15.0
+DROP_VIDEO_FPS = 30.0
 # Why the swimming job's convergence study and native calibration do not run on the ground.
 GROUND_SWIM_ONLY = (
     "convergence study and native calibration skipped: both are the swimming job's (gait 1 "
@@ -98,9 +103,8 @@ class Job:
         save_trajectories: write every trajectory under ``trajectories/``.
         refinement: on the ground, refine the law path's step and chain on
             ``compare.crawl.REFINE_STUDY`` (when it runs; ``compare.crawl.refinement_study``).
-        video_fps: frames per second of the videos (None: 30 afloat, GROUND_VIDEO_FPS on the
-            ground, where the crawls move a fraction of a millimetre per frame and run for
-            five times the swimming videos' total).
+        video_fps: frames per second of the videos (None: :func:`study_video_fps`, 30 for
+            the drops and 15 for the gaits, whose waves have a 12.6 s period).
     """
 
     scenarios: Sequence[str] | None = None
@@ -171,8 +175,8 @@ def run_job(
     """
     videos = None  # with two cores or more, each study's video renders while the next run
     if job.videos:
-        fps = job.video_fps or (GROUND_VIDEO_FPS if job.terrain == "ground" else None)
-        videos = VideoJob(out, fps, log, background=usable_cores() > 1, progress=progress)
+        background = usable_cores() > 1
+        videos = VideoJob(out, job.video_fps, log, background=background, progress=progress)
     try:
         return _run_job(job, Path(out), progress, log, videos)
     finally:
@@ -282,8 +286,8 @@ def usable_cores() -> int:
 
 class VideoJob:
     """One side-by-side video (reference | MuJoCo) per study, of its first water model (or
-    ground path), at ``fps`` frames per second (None: ``render_video``'s default), written
-    under ``out/videos/``.
+    ground path), at ``fps`` frames per second (None: :func:`study_video_fps`), written under
+    ``out/videos/``.
 
     With ``background=True`` each study's video renders in a child process (``spawn``: a
     fresh off-screen GL context) from the moment :meth:`add` hands it over, while the caller
@@ -304,7 +308,7 @@ class VideoJob:
         progress: bool = True,
     ) -> None:
         self._out, self._fps, self._log, self._progress = Path(out), fps, log, progress
-        self._queued: list[tuple[str, Trajectory, Trajectory]] = []
+        self._queued: list[tuple[str, Trajectory, Trajectory, float]] = []
         self._pending: list = []
         self._pool = None
         if background:
@@ -315,17 +319,19 @@ class VideoJob:
         """Queue the video of study ``name`` (a study's later reports add nothing)."""
         if any(q[0] == name for q in self._queued):
             return
-        self._queued.append((name, reference, mujoco))
+        fps = self._fps or study_video_fps(name)
+        self._queued.append((name, reference, mujoco, fps))
         where = "in the background" if self._pool is not None else "at the end"
-        self._log(f"[video] videos/{name}.mp4 ({math.ceil(reference.t[-1])} s), {where}")
+        seconds = math.ceil(reference.t[-1])
+        self._log(f"[video] videos/{name}.mp4 ({seconds} s at {fps:g} fps), {where}")
         if self._pool is not None:
-            args = ([self._queued[-1]], self._out, self._fps, False)
+            args = ([self._queued[-1]], self._out, False)
             self._pending.append(self._pool.apply_async(render_pairs, args))
 
     def result(self) -> dict[str, str]:
         """The videos' file names (relative to ``out``) by study, once all are written."""
         if self._pool is None:
-            return render_pairs(self._queued, self._out, self._fps, self._progress)
+            return render_pairs(self._queued, self._out, self._progress)
         videos = {}
         for pending in self._pending:
             videos.update(pending.get())
@@ -349,20 +355,24 @@ def load_law_kernels() -> None:
     from softsnake_mj.law import kernel  # noqa: F401
 
 
+def study_video_fps(name: str) -> float:
+    """The video frame rate of study ``name`` when the job sets none: DROP_VIDEO_FPS for a
+    drop ("drop", "crawl_drop"), GAIT_VIDEO_FPS for a gait."""
+    return DROP_VIDEO_FPS if name.endswith("drop") else GAIT_VIDEO_FPS
+
+
 def render_pairs(
-    sources: Sequence[tuple[str, Trajectory, Trajectory]],
+    sources: Sequence[tuple[str, Trajectory, Trajectory, float]],
     out: Path,
-    fps: float | None,
     progress: bool,
 ) -> dict[str, str]:
-    """Render ``(name, reference, mujoco)`` side by side to ``out/videos/<name>.mp4`` each;
-    returns the file names relative to ``out`` by name."""
+    """Render each ``(name, reference, mujoco, fps)`` side by side to
+    ``out/videos/<name>.mp4``; returns the file names relative to ``out`` by name."""
     from softsnake_mj.render import render_video
 
-    extra = {} if fps is None else {"fps": fps}
     videos = {}
-    for name, ref, mj in sources:
+    for name, ref, mj, fps in sources:
         rel = f"videos/{name}.mp4"
-        render_video((ref, mj), Path(out) / rel, progress=progress, **extra)
+        render_video((ref, mj), Path(out) / rel, fps=fps, progress=progress)
         videos[name] = rel
     return videos
