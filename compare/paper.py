@@ -349,10 +349,13 @@ class VideoJob:
 
 
 def load_law_kernels() -> None:
-    """Import MuJoCo's law callback, which loads its kernels from numba's disk cache or, on a
-    machine's first run, compiles them into it (~15 s): started in the video process while
-    the main job compiles the reference's kernels, the two compilations overlap."""
-    from softsnake_mj.law import kernel  # noqa: F401
+    """Load MuJoCo's law kernels from numba's disk cache or, on a machine's first run, compile
+    them into it (~15 s): a 0.05 s run of gait 1 on the law path, which also compiles the
+    readout's kernels. Started in the video process while the main job compiles the
+    reference's kernels, the two compilations overlap."""
+    import softsnake_mj
+
+    softsnake_mj.simulate(scenarios.gait1(duration=0.05))
 
 
 def study_video_fps(name: str) -> float:

@@ -11,7 +11,7 @@ reference's kernels here and MuJoCo's step (``softsnake_mj.law``) call the same 
 ``custom_model.simulate`` chooses the path with ``SolverOptions.path``; scenarios the kernels
 cannot run (a ``Gait.from_function`` callable, scipy's other methods, a pressure lag) run on the
 numpy path (:func:`supported` says why). Compiled code is cached on disk (numba ``cache=True``,
-stamped by :mod:`.cache`): the first run on a machine compiles for ~45-90 s, later processes
+stamped by :mod:`.cache`): the first run on a machine compiles for ~55-60 s, later processes
 load it in ~0.5 s (:func:`warm_up` does either up front). Design and measured speed:
 docs/reference-speed.md.
 """
