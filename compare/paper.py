@@ -294,8 +294,8 @@ class VideoJob:
     runs the next studies; :meth:`result` waits for all of them. Rendering is the main job's
     largest single cost (about half of ``softsnake paper`` on a CPU renderer). Progress bars
     are shown for foreground rendering only (two processes would interleave them); a failure
-    in the child is raised by :meth:`result`. The child first loads MuJoCo's law kernels
-    (:func:`load_law_kernels`), which the caller's first MuJoCo run then finds compiled.
+    in the child is raised by :meth:`result`. The child first loads or compiles numba kernels
+    the caller's first runs need (:func:`warm_kernels`).
     """
 
     def __init__(
@@ -313,7 +313,7 @@ class VideoJob:
         self._pool = None
         if background:
             ctx = multiprocessing.get_context("spawn")
-            self._pool = ctx.Pool(1, initializer=load_law_kernels)
+            self._pool = ctx.Pool(1, initializer=warm_kernels)
 
     def add(self, name: str, reference: Trajectory, mujoco: Trajectory) -> None:
         """Queue the video of study ``name`` (a study's later reports add nothing)."""
@@ -348,13 +348,16 @@ class VideoJob:
             self._pool = None
 
 
-def load_law_kernels() -> None:
-    """Load MuJoCo's law kernels from numba's disk cache or, on a machine's first run, compile
-    them into it (~15 s): a 0.05 s run of gait 1 on the law path, which also compiles the
-    readout's kernels. Started in the video process while the main job compiles the
-    reference's kernels, the two compilations overlap."""
+def warm_kernels() -> None:
+    """Load the numba kernels a first run compiles, from the disk cache, or compile them into
+    it: the reference's Jacobian and output kernels (``warm_up(solver=False)``: the main
+    job's first reference run compiles its solver meanwhile and then finds these cached) and
+    MuJoCo's law path (a 0.05 s run of gait 1, ~15 s to compile). Run first in the video
+    process, so that on a machine's first run the compilations share the two cores."""
     import softsnake_mj
+    from custom_model.compiled import warm_up
 
+    warm_up(solver=False)
     softsnake_mj.simulate(scenarios.gait1(duration=0.05))
 
 

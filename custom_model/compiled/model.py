@@ -358,13 +358,25 @@ def integrate_compiled(
     return Solution(t_eval[:n_out], ys.copy(), stats, model)
 
 
-def warm_up() -> float:
-    """Compile (first run on a machine) or load (later) every kernel now; returns the wall time
+def warm_up(*, solver: bool = True) -> float:
+    """Compile (first run on a machine) or load (later) the kernels now; returns the wall time
     [s]. Call it once before starting worker processes, so that they load the on-disk cache
-    instead of all compiling at once."""
+    instead of all compiling at once.
+
+    With ``solver=False`` only the Jacobian and output kernels: what a second process
+    compiles while a first run compiles the solver (``bdf.start`` compiles the right-hand
+    side, and meets the Jacobian and later the outputs already in the disk cache:
+    docs/reference-speed.md, "Compile time").
+    """
     from ..scenarios import drop
 
     start = time.perf_counter()
+    if not solver:
+        model = CompiledModel(drop(duration=0.05))
+        y0 = model.initial_state()
+        model.jacobian(0.0, y0)
+        model.outputs(np.zeros(1), y0[None])
+        return time.perf_counter() - start
     sol = integrate_compiled(drop(duration=0.05))
     model = sol.model
     model.outputs(sol.t, sol.y)
