@@ -205,6 +205,8 @@ def _run_job(
             written[f"{name}-reference"] = ref.save(out / "trajectories" / f"{name}-reference.npz")
         for mode in job.grounds if ground else job.waters:
             log(f"[{name}] MuJoCo, {mode} {'ground' if ground else 'water'} ...")
+            if videos is not None:
+                videos.wait_warm()
             field_name = "ground" if ground else "water"
             options = dataclasses.replace(job.options, **{field_name: mode})
             report = compare_backends(scenario, options, reference=ref, progress=progress)
@@ -295,7 +297,7 @@ class VideoJob:
     largest single cost (about half of ``softsnake paper`` on a CPU renderer). Progress bars
     are shown for foreground rendering only (two processes would interleave them); a failure
     in the child is raised by :meth:`result`. The child first loads or compiles numba kernels
-    the caller's first runs need (:func:`warm_kernels`).
+    the caller's first runs need (:func:`warm_kernels`); :meth:`wait_warm` waits for them.
     """
 
     def __init__(
@@ -310,10 +312,17 @@ class VideoJob:
         self._out, self._fps, self._log, self._progress = Path(out), fps, log, progress
         self._queued: list[tuple[str, Trajectory, Trajectory, float]] = []
         self._pending: list = []
-        self._pool = None
+        self._pool = self._warm = None
         if background:
-            ctx = multiprocessing.get_context("spawn")
-            self._pool = ctx.Pool(1, initializer=warm_kernels)
+            self._pool = multiprocessing.get_context("spawn").Pool(1)
+            self._warm = self._pool.apply_async(warm_kernels)
+
+    def wait_warm(self) -> None:
+        """Wait for the child's kernels (:func:`warm_kernels`): on a machine's first run,
+        waiting for a compilation in progress costs less than compiling it again here."""
+        if self._warm is not None:
+            self._warm.get()
+            self._warm = None
 
     def add(self, name: str, reference: Trajectory, mujoco: Trajectory) -> None:
         """Queue the video of study ``name`` (a study's later reports add nothing)."""
