@@ -314,8 +314,7 @@ class VideoJob:
         self._pending: list = []
         self._pool = self._warm = None
         if background:
-            ctx = multiprocessing.get_context("spawn")
-            self._pool = ctx.Pool(1, initializer=one_render_thread)
+            self._pool = multiprocessing.get_context("spawn").Pool(1)
             self._warm = self._pool.apply_async(warm_kernels)
 
     def wait_warm(self) -> None:
@@ -356,13 +355,6 @@ class VideoJob:
         if self._pool is not None:
             self._pool.terminate()
             self._pool = None
-
-
-def one_render_thread() -> None:
-    """One rasteriser thread for Mesa's CPU renderer in the video process (unless set): beside
-    the job's own process, llvmpipe's second thread adds CPU time (37.5 against 30.5 ms a
-    side-by-side frame, measured alone) that the job's runs would otherwise have."""
-    os.environ.setdefault("LP_NUM_THREADS", "1")
 
 
 def warm_kernels() -> None:
