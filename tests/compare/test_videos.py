@@ -4,13 +4,13 @@ reaches the caller."""
 
 from __future__ import annotations
 
-import imageio_ffmpeg
 import numpy as np
 import pytest
 
 import softsnake_mj
 from compare.paper import VideoJob
 from custom_model import scenarios, simulate
+from tests.softsnake_mj.test_render import read_back
 
 FPS = 10.0  # frames per second: 0.3 s of gait 1 is 3 frames
 
@@ -19,12 +19,6 @@ FPS = 10.0  # frames per second: 0.3 s of gait 1 is 3 frames
 def pair():
     scenario = scenarios.gait1(duration=0.3)
     return simulate(scenario), softsnake_mj.simulate(scenario)
-
-
-def frames(path) -> list[np.ndarray]:
-    gen = imageio_ffmpeg.read_frames(str(path))
-    w, h = next(gen)["size"]
-    return [np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in gen]
 
 
 @pytest.mark.slow
@@ -36,7 +30,7 @@ def test_background_videos_are_the_foreground_frames(pair, tmp_path):
         job.add("gait1", *pair)
         job.add("gait1", *pair)  # a study's second report (its other water) adds nothing
         assert job.result() == {"gait1": "videos/gait1.mp4"}
-        written[background] = frames(tmp_path / str(background) / "videos" / "gait1.mp4")
+        written[background] = read_back(tmp_path / str(background) / "videos" / "gait1.mp4")
     assert len(logs) == 2 and "in the background" in logs[1]
     assert len(written[True]) == len(written[False]) == 3
     for a, b in zip(written[True], written[False], strict=True):
