@@ -27,9 +27,12 @@ the stepper reports as a divergence with its time.
 
 from __future__ import annotations
 
+import functools
+
 import mujoco
 import numpy as np
 from numba import carray, cfunc, njit, types
+from numba.core.ccallback import CFunc
 
 from custom_model.compiled.ground_law import GROUND_VERTICAL
 from custom_model.compiled.volume_law import VERTICAL
@@ -230,14 +233,30 @@ def evaluate(m: np.ndarray, d: np.ndarray, scale_damping: bool) -> None:
         slide_forces(tab, slide, qfrc)
 
 
-@cfunc(types.void(types.voidptr, types.voidptr), cache=True, error_model="numpy")
-def passive(m_ptr, d_ptr):  # noqa: ANN001, ANN201 (a C callback)
+def _passive(m_ptr, d_ptr):  # noqa: ANN001, ANN201 (a C callback)
     """MuJoCo's ``mjcb_passive``: the laws of a model with tables (:func:`evaluate`), the
     points law's damping scaled where a step cannot be split (the stepper splits before it
     matters)."""
     m = carray(i64(m_ptr), (M_WORDS,))
     d = carray(i64(d_ptr), (D_WORDS,))
     evaluate(m, d, True)
+
+
+@functools.cache
+def callback() -> CFunc:
+    """The compiled :func:`_passive` (:data:`passive`), compiled or loaded from numba's disk
+    cache on first use: a ``cfunc`` compiles where it is made (~20 s the first time), and
+    importing this module (every process that collects or imports a path) should not."""
+    return cfunc(types.void(types.voidptr, types.voidptr), cache=True, error_model="numpy")(
+        _passive
+    )
+
+
+def __getattr__(name: str) -> object:
+    """``passive``: the callback, made on first access (:func:`callback`)."""
+    if name == "passive":
+        return callback()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def install() -> None:
@@ -247,22 +266,22 @@ def install() -> None:
         RuntimeError: another passive callback is installed (MuJoCo has one for the process).
     """
     current = mujoco.get_mjcb_passive()
-    if current is passive.ctypes:
+    if current is callback().ctypes:
         return
     if current is not None:
         raise RuntimeError(
             "another mjcb_passive callback is installed; softsnake's laws run as MuJoCo's "
             "passive callback (mujoco.set_mjcb_passive(None) to remove the other)"
         )
-    mujoco.set_mjcb_passive(passive.ctypes)
+    mujoco.set_mjcb_passive(callback().ctypes)
 
 
 def installed() -> bool:
     """Whether :data:`passive` is MuJoCo's passive callback."""
-    return mujoco.get_mjcb_passive() is passive.ctypes
+    return mujoco.get_mjcb_passive() is callback().ctypes
 
 
 __all__ = [
     "GROUND_VERTICAL", "OK", "POINTS", "UNRESOLVED", "VERTICAL", "VERTICAL_LIMIT", "VOLUME",
-    "evaluate", "install", "installed", "passive", "points_forces", "skin_points",
+    "callback", "evaluate", "install", "installed", "points_forces", "skin_points",
 ]  # fmt: skip

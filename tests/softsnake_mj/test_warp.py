@@ -15,15 +15,21 @@ import math
 import numpy as np
 import pytest
 
-pytest.importorskip("mujoco_warp", reason="needs the 'warp' extra (mujoco-warp, warp-lang)")
-# slow: warp compiles its kernels for the CPU device in each process (make test runs them, in
-# one process: the group)
-pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("warp")]
+import softsnake_mj
+from custom_model import Gait, SimulationError, scenarios
+from softsnake_mj import warp as mjwarp
+from softsnake_mj.simulate import SnakeModel
 
-import softsnake_mj  # noqa: E402
-from custom_model import Gait, SimulationError, scenarios  # noqa: E402
-from softsnake_mj.simulate import SnakeModel  # noqa: E402
-from softsnake_mj.warp import WarpBatch, evaluate_batch, gait_controls, run_batch  # noqa: E402
+# slow: warp compiles its kernels for the CPU device in each process (make test runs them, in
+# one process: the group). mujoco_warp is imported by the tests that run, not at collection
+# (4.5 s in every process that collects).
+pytestmark = [
+    pytest.mark.skipif(
+        not mjwarp.available(), reason="needs the 'warp' extra (mujoco-warp, warp-lang)"
+    ),
+    pytest.mark.slow,
+    pytest.mark.xdist_group("warp"),
+]
 
 OPTIONS = softsnake_mj.MjcfOptions(water="native")
 # The checks of the batch's own bookkeeping take whole steps from the start: on the CPU device a
@@ -46,13 +52,13 @@ SHORT = 0.4  # s
 @pytest.fixture(scope="module")
 def batch():
     scs = [scenarios.gait_scenario(g.name, g, duration=DURATION) for g in GAITS]
-    return scs, evaluate_batch(scs, WHOLE, device="cpu")
+    return scs, mjwarp.evaluate_batch(scs, WHOLE, device="cpu")
 
 
 @pytest.fixture(scope="module")
 def short_batch():
     scs = [scenarios.gait_scenario(g.name, g, duration=SHORT) for g in GAITS[:3]]
-    return scs, evaluate_batch(scs, WHOLE, device="cpu")
+    return scs, mjwarp.evaluate_batch(scs, WHOLE, device="cpu")
 
 
 def test_batch_matches_c_mujoco_native(batch):
@@ -85,7 +91,7 @@ def test_world_does_not_depend_on_its_neighbours(short_batch):
     """At one batch size the worlds are independent: reversing the batch (every world gets
     other neighbours and another index) reproduces each world bit for bit."""
     scs, trajs = short_batch
-    reverse = evaluate_batch(scs[::-1], WHOLE, device="cpu")[::-1]
+    reverse = mjwarp.evaluate_batch(scs[::-1], WHOLE, device="cpu")[::-1]
     for traj, other in zip(trajs, reverse, strict=True):
         np.testing.assert_array_equal(other.com, traj.com)
         np.testing.assert_array_equal(other.bend, traj.bend)
@@ -98,7 +104,7 @@ def test_batch_equals_single_runs(short_batch):
     Hessian's atomic sums by batch size, and the worlds then agree to ~1e-6 m only)."""
     scs, trajs = short_batch
     for i in (0, len(scs) - 1):
-        (single,) = evaluate_batch([scs[i]], WHOLE, device="cpu")
+        (single,) = mjwarp.evaluate_batch([scs[i]], WHOLE, device="cpu")
         np.testing.assert_array_equal(single.com, trajs[i].com)
         np.testing.assert_array_equal(single.bend, trajs[i].bend)
 
@@ -110,19 +116,19 @@ def test_divergence_names_world_and_time():
     qd0 = np.zeros(len(ok.q0))
     qd0[0] = 300.0  # m/s along x
     bad = dataclasses.replace(ok, name="bad", qd0=tuple(qd0))
-    good, err = evaluate_batch([ok, bad], WHOLE, device="cpu", on_error="return")
+    good, err = mjwarp.evaluate_batch([ok, bad], WHOLE, device="cpu", on_error="return")
     assert isinstance(err, SimulationError)
     assert err.t == pytest.approx(good.metadata["solver"]["timestep"])  # its first step
     assert "bad" in str(err)
     assert np.all(np.isfinite(good.com))
     with pytest.raises(SimulationError, match="world 1"):
-        evaluate_batch([ok, bad], WHOLE, device="cpu")
+        mjwarp.evaluate_batch([ok, bad], WHOLE, device="cpu")
 
 
 def test_run_samples_a_window_as_the_trajectory():
     """run_batch's lazy samples (a sweep's speed window) are the Trajectory's samples."""
     sc = scenarios.gait_scenario("s", GAITS[2], duration=0.2)
-    (run,) = run_batch([sc], WHOLE, device="cpu")
+    (run,) = mjwarp.run_batch([sc], WHOLE, device="cpu")
     traj = run.trajectory()
     window = run.samples(3)
     np.testing.assert_array_equal(window["com"], traj.com[3:])
@@ -139,8 +145,8 @@ def test_mixed_durations_in_one_batch():
     slow = dataclasses.replace(short, name="slow", output_rate=15.0)  # samples at steps 0, 16
     long = scenarios.gait_scenario("long", GAITS[1], duration=0.2)
     cut = dataclasses.replace(long, duration=0.1)
-    a_short, a_long, a_slow = evaluate_batch([short, long, slow], WHOLE, device="cpu")
-    b_short, b_cut, _ = evaluate_batch([short, cut, slow], WHOLE, device="cpu")
+    a_short, a_long, a_slow = mjwarp.evaluate_batch([short, long, slow], WHOLE, device="cpu")
+    b_short, b_cut, _ = mjwarp.evaluate_batch([short, cut, slow], WHOLE, device="cpu")
     assert len(a_short.t) == 4 and len(a_long.t) == 7 and len(a_slow.t) == 2
     np.testing.assert_array_equal(a_short.com, b_short.com)
     np.testing.assert_array_equal(a_long.com[:4], b_cut.com)
@@ -153,9 +159,9 @@ def test_warp_batch_reset_reproduces_a_run():
     carried over), and splitting the steps into blocks does not change them."""
     sc = scenarios.gait_scenario("r", GAITS[0], duration=0.1)
     snake = SnakeModel.build(sc, OPTIONS)
-    engine = WarpBatch(snake.model, snake.data, 2, device="cpu")
+    engine = mjwarp.WarpBatch(snake.model, snake.data, 2, device="cpu")
     qpos, qvel = np.tile(snake.data.qpos, (2, 1)), np.tile(snake.data.qvel, (2, 1))
-    ctrl = np.repeat(gait_controls(sc, np.arange(16) * engine.timestep)[:, None], 2, axis=1)
+    ctrl = np.repeat(mjwarp.gait_controls(sc, np.arange(16) * engine.timestep)[:, None], 2, axis=1)
     engine.set_state(qpos, qvel)
     engine.advance(ctrl)
     first = engine.qpos
@@ -173,13 +179,13 @@ def test_controls_are_the_gait_pressures():
     sc = scenarios.gait_scenario("c", GAITS[1], duration=0.5)
     t = np.arange(10) / 240.0
     expected = np.array([sc.gait.pressures(float(x), sc.params.n_modules) for x in t])
-    np.testing.assert_allclose(gait_controls(sc, t), expected, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(mjwarp.gait_controls(sc, t), expected, rtol=0, atol=1e-12)
 
 
 def test_rejects_the_law_water():
     sc = scenarios.gait_scenario("p", GAITS[0], duration=0.1)
     with pytest.raises(ValueError, match="water='native'"):
-        evaluate_batch([sc], softsnake_mj.MjcfOptions(water="law"), device="cpu")
+        mjwarp.evaluate_batch([sc], softsnake_mj.MjcfOptions(water="law"), device="cpu")
 
 
 def test_batch_starts_in_the_layout_of_its_options():
@@ -189,7 +195,7 @@ def test_batch_starts_in_the_layout_of_its_options():
     put the snake half a body away)."""
     options = dataclasses.replace(WHOLE, actuation="fixed", root="middle")
     sc = scenarios.gait_scenario("s", GAITS[0], duration=1 / 30)  # the start and one sample
-    (run,) = run_batch([sc], options, device="cpu")
+    (run,) = mjwarp.run_batch([sc], options, device="cpu")
     snake = SnakeModel.build(sc, options)
     np.testing.assert_allclose(run.qpos[0], snake.data.qpos, rtol=0, atol=1e-6)
     np.testing.assert_allclose(run.qvel[0], snake.data.qvel, rtol=0, atol=1e-6)

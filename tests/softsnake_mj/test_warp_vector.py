@@ -32,6 +32,10 @@ pytest.importorskip("softsnake_mj.gym")  # registers the SoftSnake ids every tes
 N_ENVS = 3
 TARGET = TARGET_SPEEDS[("points", "native")]  # the vector env's task: the points law, native
 T = 0.5  # s: 15 control steps of 8 physics steps
+# The batch mechanics (seeding, divergence, autoreset) on an unrefined start: the refined one
+# (the first 0.25 s at dt / 16) takes 16 times the steps of a short episode, and its agreement
+# with the single environment is test_world_equals_the_single_gymnasium_env's.
+UNREFINED = MjcfOptions(water="native", transient_substeps=1)
 
 
 def _env(**kw):
@@ -45,7 +49,7 @@ def _actions(rng, n=N_ENVS):
 
 @pytest.fixture(scope="module")
 def env():
-    e = _env()
+    e = _env(mjcf_options=UNREFINED)
     yield e
     e.close()
 
@@ -190,7 +194,7 @@ def test_truncation_autoreset_continues_each_worlds_seed_stream():
     returns each world's second episode, the one SoftSnake-Swim-v0 seeded s + i gives on its
     second reset(), with reward 0; with autoreset disabled, stepping an ended world raises and
     reset(options={"reset_mask": ...}) restarts only the masked worlds."""
-    e = _env(time_limit=2 / 30)
+    e = _env(time_limit=2 / 30, mjcf_options=UNREFINED)
     rng = np.random.default_rng(0)
     e.reset(seed=20)
     for k in range(3):
@@ -206,7 +210,7 @@ def test_truncation_autoreset_continues_each_worlds_seed_stream():
     single.close()
     e.close()
 
-    d = _env(time_limit=1 / 30, autoreset_mode="Disabled")
+    d = _env(time_limit=1 / 30, autoreset_mode="Disabled", mjcf_options=UNREFINED)
     first, _ = d.reset(seed=0)
     _, _, _, trunc, _ = d.step(_actions(rng))
     assert trunc.all()
