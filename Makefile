@@ -7,12 +7,17 @@ JOBS ?= 2
 
 .PHONY: demo test check lint format bench clean
 
-# uv installs the wheels and compiles their bytecode in parallel (21 s here against pip's 51 s;
-# the bytecode matters where PYTHONDONTWRITEBYTECODE is set: each process would recompile its
-# imports, ~5 s); pip does the same work where uv cannot be installed.
+# Python writes the bytecode of what it imports, once, even where the environment says not to
+# (PYTHONDONTWRITEBYTECODE): each process would otherwise recompile its imports (~5 s each), and
+# compiling every installed package up front instead takes 21 s (1.4 GB of packages, most
+# never imported by a run).
+unexport PYTHONDONTWRITEBYTECODE
+
+# uv installs the wheels in a few seconds (pip takes 51 s here, its bytecode included); pip does
+# it where uv cannot be installed.
 $(STAMP): pyproject.toml
 	test -d $(VENV) || $(PY) -m venv $(VENV)
-	($(BIN)/python -m pip install --quiet uv && $(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python \
+	($(BIN)/python -m pip install --quiet uv && $(BIN)/uv pip install --quiet --python $(BIN)/python \
 		-e ".[dev]") \
 		|| $(BIN)/python -m pip install --quiet -e ".[dev]"
 	touch $(STAMP)

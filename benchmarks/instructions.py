@@ -15,9 +15,9 @@ share), and anything outside ``mj_step`` (Python, outputs; the default's law is 
 passive callback, a compiled numba ``cfunc`` that ``mj_step`` calls: inside it).
 
 Needs valgrind (Debian: ``apt install valgrind``); without it, a message and exit code 0.
-Each row runs N steps of gait 1 from its floating start under callgrind (~0.5 s a step
-instrumented, most of it the interpreter's start-up; the law's row imports numba and loads
-its callback under callgrind too: the three rows took 10 min at --steps 2 on 2 busy cores).
+Each row runs N steps of gait 1 from its floating start under callgrind, instrumented from the
+first step on (the interpreter's start-up and imports run uninstrumented, ~6 s a row; the law's
+row imports numba and loads its callback there too).
 """
 
 from __future__ import annotations
@@ -59,9 +59,12 @@ REPEATS = 5  # timed runs of the same steps without valgrind: the best is shown
 
 # What runs under callgrind: the model, its start and controls from files, nothing else but,
 # for a law model, the law's passive callback (installed before the first step, and checked to
-# have run: it leaves its damping bound and status in userdata).
+# have run: it leaves its damping bound and status in userdata). Under callgrind (a fourth
+# argument "count") callgrind starts uninstrumented and the child switches instrumentation on
+# just before its steps (callgrind_control): the interpreter's start-up and the imports run
+# about 4x faster uninstrumented, and --toggle-collect=mj_step counts inside the steps only.
 CHILD = """
-import sys, numpy as np, mujoco
+import os, subprocess, sys, numpy as np, mujoco
 law = sys.argv[3] == "law"
 if law:
     from softsnake_mj.law import kernel, tables
@@ -71,6 +74,9 @@ z = np.load(sys.argv[2])
 d = mujoco.MjData(m)
 d.qpos[:] = z["qpos"]
 mujoco.mj_forward(m, d)
+if sys.argv[4:] == ["count"]:
+    on = ["callgrind_control", "--instr=on", str(os.getpid())]
+    subprocess.run(on, check=True, stdout=subprocess.DEVNULL)
 for ctrl in z["ctrl"]:
     d.ctrl[:] = ctrl
     mujoco.mj_step(m, d)
@@ -95,9 +101,10 @@ def count(model: str, state: str, folder: str, law: bool = False) -> int:
     """Instructions executed inside ``mj_step`` (all of its calls) by the child run (which
     installs the law's passive callback first where ``law``)."""
     out = os.path.join(folder, "callgrind.out")
-    tool = ["valgrind", "--tool=callgrind", "--toggle-collect=mj_step"]
+    tool = ["valgrind", "--tool=callgrind", "--instr-atstart=no", "--toggle-collect=mj_step"]
     flag = "law" if law else ""
-    cmd = [*tool, f"--callgrind-out-file={out}", sys.executable, "-c", CHILD, model, state, flag]
+    child = [sys.executable, "-c", CHILD, model, state, flag, "count"]
+    cmd = [*tool, f"--callgrind-out-file={out}", *child]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=_ROOT)
     with open(out) as f:
         for line in f:

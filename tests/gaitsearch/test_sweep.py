@@ -18,6 +18,7 @@ from gaitsearch.report import build_report
 from gaitsearch.rows import COLUMNS, SweepRow
 from gaitsearch.sweep import run_sweep
 from softsnake_cli.main import main
+from softsnake_mj import MjcfOptions
 
 FAST = 4.0  # rad/s: a 1.6 s period keeps the MuJoCo runs of the bookkeeping tests short
 NATIVE = SweepConfig(backend="mujoco", periods=2)
@@ -213,17 +214,21 @@ def test_dask_cluster_gives_the_rows_of_the_local_run(uninterrupted):
 
 @pytest.mark.slow
 @pytest.mark.xdist_group("warp")  # one process compiles warp's kernels (make test)
-def test_warp_executor_gives_the_rows_of_the_local_run_within_float32(uninterrupted):
+def test_warp_executor_gives_the_rows_of_the_local_run_within_float32():
     """MuJoCo Warp steps the same native model in float32: speeds within 0.5 % (the Warp
-    executor's bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status."""
+    executor's bound; measured ~1e-4 on these 3.2-s runs, docs/warp.md) and the same status.
+    Both refine the start as the options say, here its first 0.05 s (at the default 0.25 s the
+    refined start would take more steps on the slow CPU device than the rest of the run)."""
     from softsnake_mj.warp import available
 
     if not available():
         pytest.skip("MuJoCo Warp is not installed (pip install 'softsnake[warp]')")
-    _, result = uninterrupted
-    on_warp = run_sweep(GRID[1:], NATIVE, executor="warp", progress=False)
+    brief = MjcfOptions(water="native", transient_time=0.05)
+    config = dataclasses.replace(NATIVE, mj_options=brief)
+    local = run_sweep(GRID[1:], config, workers=1, progress=False)
+    on_warp = run_sweep(GRID[1:], config, executor="warp", progress=False)
     assert on_warp.n_run == 2
-    for row, ref in zip(on_warp.rows, result.rows[1:], strict=True):
+    for row, ref in zip(on_warp.rows, local.rows, strict=True):
         assert row.status == ref.status == "ok" and row.key == ref.key
         assert row.speed == pytest.approx(ref.speed, rel=5e-3)
 

@@ -33,9 +33,10 @@ N_ENVS = 3
 TARGET = TARGET_SPEEDS[("points", "native")]  # the vector env's task: the points law, native
 T = 0.5  # s: 15 control steps of 8 physics steps
 # The batch mechanics (seeding, divergence, autoreset) on an unrefined start: the refined one
-# (the first 0.25 s at dt / 16) takes 16 times the steps of a short episode, and its agreement
-# with the single environment is test_world_equals_the_single_gymnasium_env's.
+# (by default the first 0.25 s at dt / 16) takes 16 times the steps of a short episode, and its
+# agreement with the single environment is test_world_equals_the_single_gymnasium_env's.
 UNREFINED = MjcfOptions(water="native", transient_substeps=1)
+BRIEF_START = MjcfOptions(water="native", transient_time=0.05)  # refined, briefly
 
 
 def _env(**kw):
@@ -122,13 +123,19 @@ def test_world_equals_the_single_gymnasium_env():
     float64 (docs/warp.md: CoM within ~1e-6 m per second of a smooth gait); the reward is
     tolerance(v, target) x the rate factor of the same commands on both sides, so its error
     is |dv| / target at most (the points law's native target, ``TARGET_SPEEDS``). Both sides
-    refine the episode's start (its first 0.25 s at dt / 16). (Random 30 Hz bang-bang
-    actions drift more: docs/warp.md.)"""
-    e = _env(heading_range=math.pi)
+    refine the episode's start as ``BRIEF_START`` says (its first 0.05 s at dt / 16: the
+    default 0.25 s would take most of the episode's steps). (Random 30 Hz bang-bang actions
+    drift more: docs/warp.md.)"""
+    e = _env(heading_range=math.pi, mjcf_options=BRIEF_START)
     seed = next(s for s in range(100) if e.reset(seed=s)[0]["direction"][0, 0] < -0.7)
     single = gymnasium.make(
         "SoftSnake-Swim-v0",
-        task_kwargs={"water": "native", "time_limit": T, "heading_range": math.pi},
+        task_kwargs={
+            "water": "native",
+            "time_limit": T,
+            "heading_range": math.pi,
+            "mjcf_options": BRIEF_START,
+        },
     )
     so, _ = single.reset(seed=seed)
     obs, _ = e.reset(seed=seed)
