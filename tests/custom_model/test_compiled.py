@@ -421,6 +421,7 @@ def test_importing_the_compiled_package_deletes_no_file(tmp_path):
         "print(g.envelope.stats.cache_path)\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env["PYTHONDONTWRITEBYTECODE"] = "1"  # numba's files are the subject, not Python's .pyc
     out = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, check=True,
         cwd=tmp_path, env=env,
