@@ -246,10 +246,18 @@ def test_ground_usage_errors(argv, message, tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_paper_ground_job_runs_every_crawl_study_at_a_tiny_duration(tmp_path, capsys):
+def test_paper_ground_job_runs_every_crawl_study_at_a_tiny_duration(tmp_path, capsys, monkeypatch):
     """``softsnake paper --terrain ground`` at 0.1 s: every study on both ground paths, the
     refinement of the law path, the report and the trajectories (no speed at 0.1 s: the
-    window needs two periods)."""
+    window needs two periods). The page's figures are built but not drawn: drawing 56 of them
+    takes most of the test, and the drawn ground page is the tests' above."""
+    from compare import page
+
+    def built(fig, alt: str = "", dpi: int = 110) -> str:
+        assert fig.axes and all(ax.has_data() for ax in fig.axes), alt
+        return f'<img alt="{alt}">'
+
+    monkeypatch.setattr(page, "figure", built)
     out = tmp_path / "g"
     argv = ["paper", "--terrain", "ground", "--duration", "0.1", "--no-videos", "--quiet"]
     argv += ["--timestep", STEP_TEXT]

@@ -86,7 +86,8 @@ def test_energy_conserved_without_damping_and_water():
     qd0 = np.zeros(12)
     qd0[3:6] = (0.4, -0.3, 0.8)
     qd0[6:] = (0.05, -0.04, 0.02, 0.06, -0.05, 0.01)
-    s = Scenario("energy", params, DRY, Gait.constant(p), 2.0, qd0=tuple(qd0))
+    # 1 s: ~15 periods of the actuators' oscillation (measured drift 2e-11 of the bound's 1e-7)
+    s = Scenario("energy", params, DRY, Gait.constant(p), 1.0, qd0=tuple(qd0))
     # LSODA: its non-stiff Adams mode adds no numerical damping to the undamped oscillations.
     sol = integrate(s, SolverOptions(method="LSODA", rtol=1e-10, atol=1e-12), output_rate=100)
     e = energy_series(sol, p)
