@@ -204,7 +204,8 @@ def convergence_study(
 
     Besides the refinement in links (at each model's derived timestep), ``timestep_factors``
     (e.g. 1/3, 1/10) adds runs at ``timestep_links`` links, equality coupling, with the derived
-    timestep scaled by each factor: it separates the error of the time step from the chain's.
+    timestep scaled by each factor: it separates the error of the time step from the chain's
+    (its factor-1 row is the links row of that model where there is one, not run twice).
     "free" coupling runs only up to ``free_max_links`` links. A run that diverges is recorded
     with its error message rather than stopping the study.
     """
@@ -212,8 +213,8 @@ def convergence_study(
 
     base = base or MjcfOptions()
     study = ConvergenceStudy(scenario.name)
-    combos = [
-        (w, c, n, None)
+    combos = [  # (water, coupling, links, timestep: None derived, factor of the derived step)
+        (w, c, n, None, None)
         for w in waters
         for c in couplings
         for n in links
@@ -226,13 +227,17 @@ def convergence_study(
             )
             dt0 = derive_timestep(scenario.params, scenario.water, probe)
             combos += [
-                (water, "equality", timestep_links, f * dt0)
+                (water, "equality", timestep_links, f * dt0, f)
                 for f in (1.0,) + tuple(timestep_factors)
             ]
     shown = progress and is_terminal(sys.stderr)  # no redrawn bar in a log file
     bar = tqdm(combos, desc=f"convergence {scenario.name}", unit="run", disable=not shown)
-    for water, coupling, n, dt in bar:
+    derived: dict[tuple[str, str, int], ConvergenceRow] = {}  # the links rows, by model
+    for water, coupling, n, dt, factor in bar:
         bar.set_postfix_str(f"{water}/{coupling}/{n} links" + (f"/dt {dt:.2g}" if dt else ""))
+        if factor == 1.0 and (water, coupling, n) in derived:  # that model at its own step
+            study.rows.append(dataclasses.replace(derived[water, coupling, n], study="timestep"))
+            continue
         options = dataclasses.replace(
             base, links_per_module=n, water=water, coupling=coupling, timestep=dt
         )
@@ -247,4 +252,6 @@ def convergence_study(
             row.timestep = mj.metadata.get("solver", {}).get("timestep")
         row.wall_s = time.perf_counter() - start
         study.rows.append(row)
+        if dt is None:
+            derived[water, coupling, n] = row
     return study

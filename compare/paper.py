@@ -28,10 +28,11 @@ STUDIES = ("drop", "gait1", "gait2")
 TERRAINS = ("water", "ground")  # Job.terrain: the swimming studies, or the crawling ones
 TERRAIN_STUDIES = {"water": STUDIES, "ground": CRAWL_STUDIES}
 # Frames per second of the job's videos (Job.video_fps: None). The gaits are slow: a wave of
-# the paper has a 12.6 s period (190 frames a period at 15 fps) and a 3.6 mm/s crawl moves 0.24
-# mm a frame; a drop lands within a few tenths of a second. The frames are the job's largest
-# cost (a CPU renderer: ~14 ms a side-by-side frame).
-GAIT_VIDEO_FPS = 15.0
+# the paper has a 12.6 s period (126 frames a period at 10 fps), gait 1 swims 0.7 mm a frame
+# and a 3.6 mm/s crawl moves 0.36 mm; a drop lands within a few tenths of a second. The frames
+# are the job's largest cost (a CPU renderer: ~40 ms a side-by-side frame beside the runs;
+# 15 fps for the gaits took the warm job 103 s against 91 s at 10, on the same machine).
+GAIT_VIDEO_FPS = 10.0
 DROP_VIDEO_FPS = 30.0
 # Why the swimming job's convergence study and native calibration do not run on the ground.
 GROUND_SWIM_ONLY = (

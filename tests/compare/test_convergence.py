@@ -36,7 +36,14 @@ def test_bend_error_falls_with_order_two(short_gait) -> None:
     assert "approaches the reference" in study.verdicts("bend_rms")["law/equality"]
 
 
-def test_timestep_rows_and_diverged_runs_are_recorded(short_gait) -> None:
+def test_timestep_rows_and_diverged_runs_are_recorded(short_gait, monkeypatch) -> None:
+    """The timestep study's factor-1 row is the links row of the same model at its derived
+    step, taken over rather than run again: two MuJoCo runs for three rows."""
+    from compare import backends
+
+    runs = []
+    real = backends.run
+    monkeypatch.setattr(backends, "run", lambda *a, **k: runs.append(a) or real(*a, **k))
     scenario, ref = short_gait
     study = convergence_study(
         scenario,
@@ -52,6 +59,9 @@ def test_timestep_rows_and_diverged_runs_are_recorded(short_gait) -> None:
     assert [r.links for r in study.link_rows] == [2]
     data = study.to_dict()
     assert "law/timestep" in data["verdicts"] and len(data["rows"]) == 3
+    assert len(runs) == 2
+    same = max(study.timestep_rows, key=lambda r: r.timestep)
+    assert dataclasses.replace(same, study="links") == study.link_rows[0]
 
 
 def test_rows_keep_the_report_json_keys() -> None:
