@@ -163,7 +163,7 @@ def test_world_equals_the_single_gymnasium_env():
     assert trunc.all() and not term.any()
     r_vec, r_single, dvs = np.array(rewards).T
     assert r_single.max() > 0.05  # the comparison saw non-zero rewards
-    # the return: measured 0.2 % apart (1.8169 vs 1.8205), within the bound of the steps'
+    # the return: measured 4e-5 apart (1.22248 vs 1.22243), within the bound of the steps'
     assert abs(r_vec.sum() - r_single.sum()) <= dvs.sum() / TARGET + 1e-12
     e.close()
     single.close()
