@@ -30,8 +30,7 @@ TERRAIN_STUDIES = {"water": STUDIES, "ground": CRAWL_STUDIES}
 # Frames per second of the job's videos (Job.video_fps: None). The gaits are slow: a wave of
 # the paper has a 12.6 s period (126 frames a period at 10 fps), gait 1 swims 0.7 mm a frame
 # and a 3.6 mm/s crawl moves 0.36 mm; a drop lands within a few tenths of a second. The frames
-# are the job's largest cost (a CPU renderer: ~40 ms a side-by-side frame beside the runs;
-# 15 fps for the gaits took the warm job 103 s against 91 s at 10, on the same machine).
+# are the job's largest cost (a CPU renderer: ~40 ms a side-by-side frame beside the runs).
 GAIT_VIDEO_FPS = 10.0
 DROP_VIDEO_FPS = 30.0
 # Why the swimming job's convergence study and native calibration do not run on the ground.
@@ -105,7 +104,7 @@ class Job:
         refinement: on the ground, refine the law path's step and chain on
             ``compare.crawl.REFINE_STUDY`` (when it runs; ``compare.crawl.refinement_study``).
         video_fps: frames per second of the videos (None: :func:`study_video_fps`, 30 for
-            the drops and 15 for the gaits, whose waves have a 12.6 s period).
+            the drops and 10 for the gaits, whose waves have a 12.6 s period).
     """
 
     scenarios: Sequence[str] | None = None
