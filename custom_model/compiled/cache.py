@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import hashlib
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import cache
 from pathlib import Path
 
@@ -62,20 +64,60 @@ def kernel_folder(py_file: str | os.PathLike) -> str | None:
     return rel if rel in KERNEL_FOLDERS else None
 
 
+def cache_folders(folder: str) -> tuple[str, str]:
+    """Where the kernels of kernel folder ``folder`` are cached: the first writable of
+    ``NUMBA_CACHE_DIR/<folder>`` (or ``<folder>/__pycache__`` in the tree) and the user's
+    cache, each in the subfolder of the sources' digest."""
+    sub = "kernels-" + sources_digest(KERNEL_FOLDERS[folder])[:16]
+    tree = (
+        os.path.join(config.CACHE_DIR, folder)
+        if config.CACHE_DIR
+        else str(ROOT / folder / "__pycache__")
+    )
+    return os.path.join(tree, sub), str(user_cache() / folder / sub)
+
+
+@contextmanager
+def compile_lock(name: str, folder: str = "custom_model/compiled") -> Iterator[None]:
+    """Hold an exclusive inter-process lock (``fcntl.flock`` on ``name.lock`` in the kernel
+    cache) while compiling: numba has no lock of its own and writes its cache only when a
+    compilation ends, so processes starting together (test workers, a sweep's pool) would
+    each compile the same kernels; under the lock the later ones wait and load the cache.
+    Without ``fcntl`` or a writable cache folder, no lock."""
+    try:
+        import fcntl
+    except ImportError:  # not on a POSIX system
+        yield
+        return
+    for path in cache_folders(folder):
+        try:
+            os.makedirs(path, exist_ok=True)
+            handle = open(os.path.join(path, f"{name}.lock"), "a")  # noqa: SIM115
+        except OSError:
+            continue
+        with handle:
+            fcntl.flock(handle, fcntl.LOCK_EX)
+            try:
+                yield
+            finally:
+                fcntl.flock(handle, fcntl.LOCK_UN)
+        return
+    yield
+
+
 class KernelCacheLocator(_IN_TREE):
     """numba's in-tree locator (``__pycache__`` beside the source, or ``NUMBA_CACHE_DIR``)
     with the digest of the folder's sources as the stamp instead of the file's own."""
 
     def __init__(self, py_func, py_file) -> None:  # noqa: ANN001 (numba's signature)
         super().__init__(py_func, py_file)
-        folder = kernel_folder(py_file)
-        self._folders = KERNEL_FOLDERS[folder]
-        base = os.path.join(config.CACHE_DIR, folder) if config.CACHE_DIR else self._cache_path
-        self._cache_path = os.path.join(base, self.subfolder())
+        self._folder = kernel_folder(py_file)
+        self._folders = KERNEL_FOLDERS[self._folder]
+        self._cache_path = cache_folders(self._folder)[0]
 
     def subfolder(self) -> str:
         """The digest's first 16 hex digits: one cache folder per version of the sources."""
-        return "kernels-" + sources_digest(self._folders)[:16]
+        return os.path.basename(cache_folders(self._folder)[0])
 
     def get_source_stamp(self) -> str:
         return sources_digest(self._folders)
@@ -88,7 +130,7 @@ class KernelCacheLocator(_IN_TREE):
         try:
             self.ensure_cache_path()
         except OSError:  # a read-only installation: the user's cache folder instead
-            self._cache_path = str(user_cache() / kernel_folder(py_file) / self.subfolder())
+            self._cache_path = cache_folders(self._folder)[1]
             try:
                 self.ensure_cache_path()
             except OSError:

@@ -26,7 +26,7 @@ from ..stats import ReferenceStats, realtime_factor
 from ..trajectory import Trajectory, output_times
 from ..water.registry import WATER_LAWS
 from ..water.volume import VERTICAL_LIMIT
-from . import bdf
+from . import bdf, cache
 from .contacts import Contacts, make_contact_work
 from .dynamics import NONFINITE, SINGULAR, Body, Buffers, Model, jacobian, pack, rhs
 from .gaits import CONSTANT, WAVE, Pressures
@@ -310,6 +310,7 @@ def integrate_compiled(
         SimulationError: the state left the model's domain, diverged or the step size
             underflowed; ``t`` is the simulated time.
     """
+    _warm_once()
     model = CompiledModel(scenario, options)
     opt = model.options
     t_eval = output_times(scenario.duration, output_rate or scenario.output_rate)
@@ -356,6 +357,22 @@ def integrate_compiled(
         nlu=int(counts[bdf.NLU]),
     )
     return Solution(t_eval[:n_out], ys.copy(), stats, model)
+
+
+_WARMED = False  # whether this process has warmed the solver (:func:`_warm_once`)
+
+
+def _warm_once() -> None:
+    """Before a process's first compiled run: :func:`warm_up` under the cache's compile lock
+    (:func:`.cache.compile_lock`), so that processes starting together compile the solver
+    once and the others load it (~1 s under the lock once it is cached). The split of the
+    main job stays parallel: ``warm_up(solver=False)`` takes no lock."""
+    global _WARMED
+    if _WARMED:
+        return
+    _WARMED = True  # warm_up's own run comes back here
+    with cache.compile_lock("solver"):
+        warm_up()
 
 
 def warm_up(*, solver: bool = True) -> float:

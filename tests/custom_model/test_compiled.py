@@ -435,3 +435,35 @@ def test_importing_the_compiled_package_deletes_no_file(tmp_path):
     assert Path(out.stdout.strip()) == new
     assert {p.parent for p in set(after) - set(before)} == {new}
     assert any(p.suffix == ".nbi" for p in new.iterdir())
+
+
+def test_the_compile_lock_makes_a_second_process_wait(tmp_path, monkeypatch):
+    """A process holding ``cache.compile_lock`` (here a child, for 1.5 s) keeps another from
+    entering it until it lets go: the parent's wait covers the child's remaining hold. The
+    lock file lives in the kernel cache (NUMBA_CACHE_DIR here)."""
+    import time
+
+    from numba.core import config
+
+    monkeypatch.setattr(config, "CACHE_DIR", str(tmp_path))
+    code = (
+        "import sys, time\n"
+        "from custom_model.compiled import cache\n"
+        "with cache.compile_lock('solver'):\n"
+        "    print('held', flush=True)\n"
+        "    time.sleep(1.5)\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path)}
+    child = subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, cwd=ROOT, env=env
+    )
+    try:
+        assert child.stdout.readline().strip() == "held"
+        start = time.perf_counter()
+        with cache.compile_lock("solver"):
+            waited = time.perf_counter() - start
+        assert child.wait(timeout=30) == 0
+    finally:
+        child.kill()
+    assert waited > 0.5  # the child held it for 1.5 s after saying so
+    assert (Path(cache.cache_folders("custom_model/compiled")[0]) / "solver.lock").exists()
