@@ -188,6 +188,20 @@ def tracked_errors(scenario: Scenario, ref: Trajectory, mj: Trajectory) -> dict[
     return out
 
 
+@dataclass
+class ConvergenceRun:
+    """One MuJoCo run of the study before it is measured (:func:`convergence_runs`).
+
+    Attributes:
+        row: its row, errors not yet measured (nan), with its error message, timestep and
+            wall time.
+        trajectory: the run (None where it diverged).
+    """
+
+    row: ConvergenceRow
+    trajectory: Trajectory | None
+
+
 def convergence_study(
     scenario: Scenario,
     reference: Trajectory,
@@ -200,19 +214,61 @@ def convergence_study(
     free_max_links: int = 32,
     progress: bool = False,
 ) -> ConvergenceStudy:
-    """Run MuJoCo for every combination and measure its errors against ``reference``.
+    """Run MuJoCo for every combination and measure its errors against ``reference``:
+    :func:`measure_convergence` of :func:`convergence_runs` (whose arguments these are)."""
+    runs = convergence_runs(
+        scenario,
+        links,
+        waters,
+        couplings,
+        base,
+        timestep_factors=timestep_factors,
+        timestep_links=timestep_links,
+        free_max_links=free_max_links,
+        progress=progress,
+    )
+    return measure_convergence(scenario, reference, runs)
 
-    Besides the refinement in links (at each model's derived timestep), ``timestep_factors``
-    (e.g. 1/3, 1/10) adds runs at ``timestep_links`` links, equality coupling, with the derived
-    timestep scaled by each factor: it separates the error of the time step from the chain's
-    (its factor-1 row is the links row of that model where there is one, not run twice).
-    "free" coupling runs only up to ``free_max_links`` links. A run that diverges is recorded
-    with its error message rather than stopping the study.
+
+def measure_convergence(
+    scenario: Scenario, reference: Trajectory, runs: Sequence[ConvergenceRun]
+) -> ConvergenceStudy:
+    """The study of ``runs`` (of ``scenario``): each run's TRACKED errors against
+    ``reference``; a diverged run keeps nan errors and its message."""
+    study = ConvergenceStudy(scenario.name)
+    for run in runs:
+        row = run.row
+        if run.trajectory is not None:
+            row = dataclasses.replace(row, **tracked_errors(scenario, reference, run.trajectory))
+        study.rows.append(row)
+    return study
+
+
+def convergence_runs(
+    scenario: Scenario,
+    links: Sequence[int] = DEFAULT_LINKS,
+    waters: Sequence[str] = backends.MJ_WATERS,
+    couplings: Sequence[str] = ("equality", "free"),
+    base: MjcfOptions | None = None,
+    *,
+    timestep_factors: Sequence[float] = (),
+    timestep_links: int = 8,
+    free_max_links: int = 32,
+    progress: bool = False,
+) -> list[ConvergenceRun]:
+    """Run MuJoCo on ``scenario`` for every combination of ``waters``, ``couplings`` and
+    ``links`` (per module, each model at its derived timestep). The runs need no reference:
+    the main job runs them in its second process while the reference compiles.
+
+    ``timestep_factors`` (e.g. 1/3, 1/10) add runs at ``timestep_links`` links, equality
+    coupling, with the derived timestep scaled by each factor: they separate the error of the
+    time step from the chain's (the factor-1 row is the links row of that model where there is
+    one, not run twice). "free" coupling runs only up to ``free_max_links`` links. A run that
+    diverges is recorded with its error message rather than stopping the study.
     """
     from softsnake_mj.model import derive_timestep
 
     base = base or MjcfOptions()
-    study = ConvergenceStudy(scenario.name)
     combos = [  # (water, coupling, links, timestep: None derived, factor of the derived step)
         (w, c, n, None, None)
         for w in waters
@@ -232,26 +288,30 @@ def convergence_study(
             ]
     shown = progress and is_terminal(sys.stderr)  # no redrawn bar in a log file
     bar = tqdm(combos, desc=f"convergence {scenario.name}", unit="run", disable=not shown)
-    derived: dict[tuple[str, str, int], ConvergenceRow] = {}  # the links rows, by model
+    runs: list[ConvergenceRun] = []
+    derived: dict[tuple[str, str, int], ConvergenceRun] = {}  # the links runs, by model
     for water, coupling, n, dt, factor in bar:
         bar.set_postfix_str(f"{water}/{coupling}/{n} links" + (f"/dt {dt:.2g}" if dt else ""))
         if factor == 1.0 and (water, coupling, n) in derived:  # that model at its own step
-            study.rows.append(dataclasses.replace(derived[water, coupling, n], study="timestep"))
+            same = derived[water, coupling, n]
+            runs.append(
+                ConvergenceRun(dataclasses.replace(same.row, study="timestep"), same.trajectory)
+            )
             continue
         options = dataclasses.replace(
             base, links_per_module=n, water=water, coupling=coupling, timestep=dt
         )
         row = ConvergenceRow(n, water, coupling, study="links" if dt is None else "timestep")
         start = time.perf_counter()
+        mj = None
         try:
             mj = backends.run("mujoco", scenario, options)
         except SimulationError as exc:
             row.error = str(exc)
         else:
-            row = dataclasses.replace(row, **tracked_errors(scenario, reference, mj))
             row.timestep = mj.metadata.get("solver", {}).get("timestep")
         row.wall_s = time.perf_counter() - start
-        study.rows.append(row)
+        runs.append(ConvergenceRun(row, mj))
         if dt is None:
-            derived[water, coupling, n] = row
-    return study
+            derived[water, coupling, n] = runs[-1]
+    return runs

@@ -4,12 +4,14 @@ on the ground (``Job(terrain="ground")``) the crawling studies of ``compare.craw
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import multiprocessing
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TypeVar
 
 from custom_model import scenarios
 from custom_model.params import WATER_MODELS, WaterParams
@@ -20,9 +22,11 @@ from softsnake_mj.options import MjcfOptions
 from . import page
 from .backends import MJ_GROUNDS, MJ_WATERS
 from .calibration import calibrate_native
-from .convergence import DEFAULT_LINKS, convergence_study
+from .convergence import DEFAULT_LINKS, convergence_runs, measure_convergence
 from .crawl import CRAWL_STUDIES, REFINE_STUDY, crawl_study, is_crawl, refinement_study
 from .report import CrossValidation, compare_backends, run_reference
+
+T = TypeVar("T")
 
 STUDIES = ("drop", "gait1", "gait2")
 TERRAINS = ("water", "ground")  # Job.terrain: the swimming studies, or the crawling ones
@@ -171,17 +175,23 @@ def run_job(
 
     Nothing of the report is written until everything has run: an interrupted job leaves the
     previous report (or none), never a half-written one. Trajectories are written as they
-    finish, each atomically.
+    finish, each atomically. With two cores or more a second process (:class:`Background`)
+    does the work that needs no reference while the main one runs the studies: it warms the
+    kernels, runs the convergence study's MuJoCo models and renders each study's video.
     """
-    videos = None  # with two cores or more, each study's video renders while the next run
-    if job.videos:
-        background = usable_cores() > 1
-        videos = VideoJob(out, job.video_fps, log, background=background, progress=progress)
+    convergence = job.convergence_links and "gait1" in job.scenarios
+    helper = Background(usable_cores() > 1 and (job.videos or bool(convergence)))
     try:
-        return _run_job(job, Path(out), progress, log, videos)
+        if helper.active:
+            helper.submit(warm_kernels)
+        videos = None
+        if job.videos:
+            videos = VideoJob(out, job.video_fps, log, background=helper, progress=progress)
+        result = _run_job(job, Path(out), progress, log, videos, helper)
+        helper.join()
+        return result
     finally:
-        if videos is not None:
-            videos.close()
+        helper.close()
 
 
 def _run_job(
@@ -190,11 +200,26 @@ def _run_job(
     progress: bool,
     log: Callable[[str], None],
     videos: VideoJob | None,
+    helper: Background,
 ) -> tuple[CrossValidation, dict[str, Path]]:
     cv = CrossValidation()
     refs: dict[str, tuple[Scenario, Trajectory]] = {}
     written: dict[str, Path] = {}
     ground = job.terrain == "ground"
+    convergence = None  # the convergence study's runs, in the helper while the studies run
+    if job.convergence_links and "gait1" in job.scenarios:
+        convergence = helper.submit(
+            convergence_runs,
+            study("gait1", job.law, job.duration),
+            job.convergence_links,
+            job.waters,
+            job.convergence_couplings,
+            job.options,
+            timestep_factors=job.timestep_factors,
+            free_max_links=job.free_max_links,
+            timestep_links=job.timestep_links,
+            progress=progress and not helper.active,
+        )
     for name in job.scenarios:
         scenario = study(name, job.law, job.duration)
         what = "dry land, on the ground" if ground else f"{job.law} water"
@@ -205,8 +230,7 @@ def _run_job(
             written[f"{name}-reference"] = ref.save(out / "trajectories" / f"{name}-reference.npz")
         for mode in job.grounds if ground else job.waters:
             log(f"[{name}] MuJoCo, {mode} {'ground' if ground else 'water'} ...")
-            if videos is not None:
-                videos.wait_warm()
+            helper.wait_warm()
             field_name = "ground" if ground else "water"
             options = dataclasses.replace(job.options, **{field_name: mode})
             report = compare_backends(scenario, options, reference=ref, progress=progress)
@@ -223,21 +247,11 @@ def _run_job(
             log(f"[{name}] {report.mode}: {tag}")
     if ground:
         _ground_extras(job, cv, refs, progress, log)
-    if job.convergence_links and "gait1" in refs:
-        log("[convergence] gait 1 against links per module ...")
+    if convergence is not None:
+        where = " (run in the background)" if helper.active else ""
+        log(f"[convergence] gait 1 against links per module{where} ...")
         scenario, ref = refs["gait1"]
-        cv.convergence = convergence_study(
-            scenario,
-            ref,
-            links=job.convergence_links,
-            waters=job.waters,
-            couplings=job.convergence_couplings,
-            base=job.options,
-            timestep_factors=job.timestep_factors,
-            free_max_links=job.free_max_links,
-            timestep_links=job.timestep_links,
-            progress=progress,
-        )
+        cv.convergence = measure_convergence(scenario, ref, convergence())
     calibrate = job.calibration_evaluations and {"gait1", "gait2"} <= refs.keys()
     if calibrate and "native" in job.waters and job.law != "points":
         cv.notes.append(NO_CALIBRATION.format(law=job.law))
@@ -286,18 +300,67 @@ def usable_cores() -> int:
         return os.cpu_count() or 1
 
 
+class Background:
+    """The job's second process (``spawn``: a fresh interpreter and off-screen GL context),
+    running submitted calls one after another in submission order; or, where ``enabled`` is
+    False, none: each call then runs in the caller when its result is asked for.
+
+    A failure in the child is raised where its result is asked for.
+    """
+
+    def __init__(self, enabled: bool) -> None:
+        self._pool = multiprocessing.get_context("spawn").Pool(1) if enabled else None
+        self._warm: Callable[[], object] | None = None
+
+    @property
+    def active(self) -> bool:
+        """Whether a second process runs the calls."""
+        return self._pool is not None
+
+    def submit(self, fn: Callable[..., T], *args: object, **kwargs: object) -> Callable[[], T]:
+        """Queue ``fn(*args, **kwargs)``; returns the function that waits for its result.
+        :func:`warm_kernels` is remembered for :meth:`wait_warm`."""
+        if self._pool is None:
+            return functools.partial(fn, *args, **kwargs)
+        pending = self._pool.apply_async(fn, args, kwargs)
+        if fn is warm_kernels:
+            self._warm = pending.get
+        return pending.get
+
+    def wait_warm(self) -> None:
+        """Wait for the child's kernels (:func:`warm_kernels`, when submitted): on a
+        machine's first run, waiting for a compilation in progress costs less than compiling
+        it again here."""
+        if self._warm is not None:
+            self._warm()
+            self._warm = None
+
+    def join(self) -> None:
+        """Wait for the child to finish what was submitted and stop it."""
+        if self._pool is not None:
+            self._pool.close()
+            self._pool.join()
+            self._pool = None
+
+    def close(self) -> None:
+        """Stop the child, also in the middle of a call (after an error or an interrupt);
+        nothing once :meth:`join` has run."""
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool = None
+
+
 class VideoJob:
     """One side-by-side video (reference | MuJoCo) per study, of its first water model (or
     ground path), at ``fps`` frames per second (None: :func:`study_video_fps`), written under
     ``out/videos/``.
 
-    With ``background=True`` each study's video renders in a child process (``spawn``: a
-    fresh off-screen GL context) from the moment :meth:`add` hands it over, while the caller
+    With a ``background`` process (a :class:`Background`, or True for one of its own) each
+    study's video renders there from the moment :meth:`add` hands it over, while the caller
     runs the next studies; :meth:`result` waits for all of them. Rendering is the main job's
     largest single cost (about half of ``softsnake paper`` on a CPU renderer). Progress bars
     are shown for foreground rendering only (two processes would interleave them); a failure
-    in the child is raised by :meth:`result`. The child first loads or compiles numba kernels
-    the caller's first runs need (:func:`warm_kernels`); :meth:`wait_warm` waits for them.
+    in the child is raised by :meth:`result`.
     """
 
     def __init__(
@@ -306,23 +369,14 @@ class VideoJob:
         fps: float | None,
         log: Callable[[str], None],
         *,
-        background: bool,
+        background: bool | Background,
         progress: bool = True,
     ) -> None:
         self._out, self._fps, self._log, self._progress = Path(out), fps, log, progress
         self._queued: list[tuple[str, Trajectory, Trajectory, float]] = []
-        self._pending: list = []
-        self._pool = self._warm = None
-        if background:
-            self._pool = multiprocessing.get_context("spawn").Pool(1)
-            self._warm = self._pool.apply_async(warm_kernels)
-
-    def wait_warm(self) -> None:
-        """Wait for the child's kernels (:func:`warm_kernels`): on a machine's first run,
-        waiting for a compilation in progress costs less than compiling it again here."""
-        if self._warm is not None:
-            self._warm.get()
-            self._warm = None
+        self._pending: list[Callable[[], dict[str, str]]] = []
+        self._own = not isinstance(background, Background)  # a process of its own to stop
+        self._helper = Background(background) if self._own else background
 
     def add(self, name: str, reference: Trajectory, mujoco: Trajectory) -> None:
         """Queue the video of study ``name`` (a study's later reports add nothing)."""
@@ -330,39 +384,38 @@ class VideoJob:
             return
         fps = self._fps or study_video_fps(name)
         self._queued.append((name, reference, mujoco, fps))
-        where = "in the background" if self._pool is not None else "at the end"
+        where = "in the background" if self._helper.active else "at the end"
         seconds = math.ceil(reference.t[-1])
         self._log(f"[video] videos/{name}.mp4 ({seconds} s at {fps:g} fps), {where}")
-        if self._pool is not None:
+        if self._helper.active:
             args = ([self._queued[-1]], self._out, False)
-            self._pending.append(self._pool.apply_async(render_pairs, args))
+            self._pending.append(self._helper.submit(render_pairs, *args))
 
     def result(self) -> dict[str, str]:
         """The videos' file names (relative to ``out``) by study, once all are written."""
-        if self._pool is None:
+        if not self._helper.active:
             return render_pairs(self._queued, self._out, self._progress)
         videos = {}
         for pending in self._pending:
-            videos.update(pending.get())
-        self._pool.close()
-        self._pool.join()
-        self._pool = None
+            videos.update(pending())
+        if self._own:
+            self._helper.join()
         return videos
 
     def close(self) -> None:
-        """Stop a background render that is still running (after an error or an interrupt:
-        the videos are then not written)."""
-        if self._pool is not None:
-            self._pool.terminate()
-            self._pool = None
+        """Stop a background render of its own that is still running (after an error or an
+        interrupt: the videos are then not written)."""
+        if self._own:
+            self._helper.close()
 
 
 def warm_kernels() -> None:
     """Load the numba kernels a first run compiles, from the disk cache, or compile them into
     it: the reference's Jacobian and output kernels (``warm_up(solver=False)``: the main
     job's first reference run compiles its solver meanwhile and then finds these cached) and
-    MuJoCo's law path (a 0.05 s run of gait 1, ~15 s to compile). Run first in the video
-    process, so that on a machine's first run the compilations share the two cores."""
+    MuJoCo's law path (a 0.05 s run of gait 1, ~15 s to compile). Run first in the job's
+    second process (:class:`Background`), so that on a machine's first run the compilations
+    share the two cores."""
     import softsnake_mj
     from custom_model.compiled import warm_up
 
