@@ -247,11 +247,6 @@ def _run_job(
             log(f"[{name}] {report.mode}: {tag}")
     if ground:
         _ground_extras(job, cv, refs, progress, log)
-    if convergence is not None:
-        where = " (run in the background)" if helper.active else ""
-        log(f"[convergence] gait 1 against links per module{where} ...")
-        scenario, ref = refs["gait1"]
-        cv.convergence = measure_convergence(scenario, ref, convergence())
     calibrate = job.calibration_evaluations and {"gait1", "gait2"} <= refs.keys()
     if calibrate and "native" in job.waters and job.law != "points":
         cv.notes.append(NO_CALIBRATION.format(law=job.law))
@@ -265,6 +260,11 @@ def _run_job(
             max_evaluations=job.calibration_evaluations,
             progress=progress,
         )
+    if convergence is not None:  # measured after the calibration: its runs had that long
+        where = " (run in the background)" if helper.active else ""
+        log(f"[convergence] gait 1 against links per module{where} ...")
+        scenario, ref = refs["gait1"]
+        cv.convergence = measure_convergence(scenario, ref, convergence())
     if videos is not None:
         cv.videos = videos.result()
         written.update({f"video {k}": out / v for k, v in cv.videos.items()})
