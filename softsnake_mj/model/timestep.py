@@ -319,19 +319,28 @@ def stability_limit(
     water: WaterParams,
     options: MjcfOptions,
     ground: GroundParams | None = None,
+    *,
+    settled: Callable[[float, float], bool] | None = None,
 ) -> float:
     """Largest step [s] in STEP_RANGE at which the linearised semi-implicit scheme is stable.
 
     Linearised at the straight floating pose (M from MuJoCo, tendon stiffness and damping
     sum k_i J_i^T J_i, the support on the keel points) with what ``options.integrator``
-    treats implicitly; bisection on the spectral radius of the amplification matrix. With
-    everything implicit (discrete, native) every step is stable: the upper end is returned.
+    treats implicitly; bisection on the spectral radius of the amplification matrix (40
+    geometric halvings of STEP_RANGE: a relative width of 1e-11). With everything implicit
+    (discrete, native) every step is stable: the upper end is returned.
+
+    ``settled(lo, hi)`` ends the bisection early, returning ``lo``, once the caller needs the
+    limit no closer than the bracket [lo, hi] that holds it (:func:`derive_timestep` rounds
+    it to a divisor of 1/30 s: ~10 halvings instead of 40).
     """
     radius = _spectral_radius(_deflate(_split_terms(model, params, water, options, ground)))
     lo, hi = STEP_RANGE
     if radius(hi) <= 1.0 + 1e-9:
         return hi
     for _ in range(40):
+        if settled is not None and settled(lo, hi):
+            break
         mid = math.sqrt(lo * hi)
         if radius(mid) <= 1.0 + 1e-9:
             lo = mid
@@ -383,15 +392,28 @@ def derive_timestep(
     model = probe_model(params, water, options, 1e-3, ground)
     mode = acting_water(water, options)
     safety = SAFETY_NATIVE if mode == "native" else SAFETY
-    step = safety * stability_limit(model, params, water, options, ground)
-    if acting_ground(ground, options) == "native":
-        chain = stability_limit(model, params, water, replace(options, ground=None))
-        step = min(safety * chain, step * SAFETY_NATIVE_GROUND / safety)
+    native_ground = acting_ground(ground, options) == "native"
+    bound = math.inf  # the bounds besides the stability limit
+    if native_ground:
+        bound = safety * stability_limit(model, params, water, replace(options, ground=None))
     if params.damping > 0.0:
-        step = min(step, params.damping / params.stiffness / RELAXATION_STEPS)
+        bound = min(bound, params.damping / params.stiffness / RELAXATION_STEPS)
     if mode == "law" and water.model == "points" and water.support_damping > 0.0:
         rate = support_damping_rate(model, params, water, options.links_per_module)
-        step = min(step, MAX_DAMPING_STEP / rate)
+        bound = min(bound, MAX_DAMPING_STEP / rate)
     if acting_ground(ground, options) == "law":
-        step = min(step, MAX_DAMPING_STEP / ground_rate(params, ground))
-    return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * step)))
+        bound = min(bound, MAX_DAMPING_STEP / ground_rate(params, ground))
+
+    def step(limit: float) -> float:  # rounded down to a divisor of 1/30 s
+        scaled = safety * limit
+        if native_ground:  # the limit with the contacts
+            scaled = scaled * SAFETY_NATIVE_GROUND / safety
+        return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * min(scaled, bound))))
+
+    # The step is a nondecreasing function of the limit: once both ends of the bisection's
+    # bracket give the same step, so does every limit between them.
+    return step(
+        stability_limit(
+            model, params, water, options, ground, settled=lambda lo, hi: step(lo) == step(hi)
+        )
+    )

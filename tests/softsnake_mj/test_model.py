@@ -4,6 +4,7 @@ committed models are current and load in MuJoCo and dm_control."""
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
@@ -199,8 +200,33 @@ def test_timestep_derivation(links: int) -> None:
     assert snake.data.userdata[U_RATE] == pytest.approx(rate, rel=1e-12)
     bound = min(0.5 * limit, MAX_DAMPING_STEP / rate)
     dt = derive_timestep(p, w, o)
+    # The full bisection's bound rounded down to a divisor of 1/30 s, to the last bit: the
+    # derivation's early stop (test_the_bisection_stops_once_the_rounded_step_is_settled)
+    # changes nothing.
+    assert dt == 1 / (30 * math.ceil(1 / (30 * bound)))
     assert dt <= bound and dt > bound * 0.9
-    assert abs(1 / (30 * dt) - round(1 / (30 * dt))) < 1e-9
     dry_water = dataclasses.replace(w, model="none")
     dry = stability_limit(probe_model(p, dry_water, before, 1e-3), p, dry_water, before)
     assert dry == pytest.approx(0.05)  # the bisection's upper end: no limit without water
+
+
+def test_the_bisection_stops_once_the_rounded_step_is_settled() -> None:
+    """``stability_limit(settled=...)`` returns the lower end of the first bracket the caller
+    accepts, and the full bisection's limit (40 halvings) lies in that bracket: a step that is
+    the same at both ends of it (derive_timestep's rounding) is the step of the full limit."""
+    from softsnake_mj.model import stability_limit
+
+    p, w, o = SnakeParams(), WaterParams(), MjcfOptions(links_per_module=4)
+    model = probe_model(p, w, o, 1e-3)
+    full = stability_limit(model, p, w, o)
+    brackets = []
+
+    def settled(lo: float, hi: float) -> bool:
+        brackets.append((lo, hi))
+        return hi / lo < 1.05
+
+    early = stability_limit(model, p, w, o, settled=settled)
+    lo, hi = brackets[-1]
+    assert early == lo <= full <= hi and hi / lo < 1.05
+    assert all(a <= lo and hi <= b for a, b in brackets)  # each bracket inside the last
+    assert len(brackets) < 20  # 40 halvings reach a relative width of 1e-11, this one 5 %
