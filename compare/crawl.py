@@ -166,19 +166,19 @@ def replace_links(options: MjcfOptions, links: int) -> MjcfOptions:
     return dataclasses.replace(options, links_per_module=links, timestep=None)
 
 
-def refinement_study(
+def refinement_runs(
     scenario: Scenario,
-    reference: Trajectory,
     base: MjcfOptions | None = None,
     factors: tuple[float, ...] = REFINE_FACTORS,
     links: tuple[int, ...] = REFINE_LINKS,
-) -> Refinement:
+) -> list[tuple[RefinementRow, Trajectory | None]]:
     """The law path on ``scenario`` at the derived step (or the base's, where it sets one), at
     that step scaled by ``factors`` (at the base's links per module), at ``links`` links per
     module (their derived step, or the base's) and at both the most links and the smallest
     step: which part of its error the step causes, which the chain, and whether both refined
-    together approach the reference (``reference``: the reference's trajectory of
-    ``scenario``)."""
+    together approach the reference. Each row (errors not yet measured) with its run (None
+    where it diverged, the row then holding the error); the runs need no reference: the
+    ground job runs them in its second process."""
     import time
 
     from custom_model.errors import SimulationError
@@ -186,7 +186,6 @@ def refinement_study(
     from softsnake_mj.options import MjcfOptions
 
     from . import backends
-    from .metrics import all_metrics
 
     base = dataclasses.replace(base or MjcfOptions(), ground="law")
     p, w, g = scenario.params, scenario.water, scenario.ground
@@ -196,26 +195,43 @@ def refinement_study(
 
     # (label, links, the options' timestep: None where the default derives it)
     first = "derived step" if base.timestep is None else "the job's step"
-    runs = [(first, base.links_per_module, base.timestep)]
+    plan = [(first, base.links_per_module, base.timestep)]
     dt0 = step_of(base.links_per_module)
-    runs += [(f"step x{f:g}", base.links_per_module, f * dt0) for f in factors]
-    runs += [(f"{n} links", n, base.timestep) for n in links]
+    plan += [(f"step x{f:g}", base.links_per_module, f * dt0) for f in factors]
+    plan += [(f"{n} links", n, base.timestep) for n in links]
     if factors and links:
         f, n = min(factors), max(links)
-        runs.append((f"{n} links, step x{f:g}", n, f * step_of(n)))
-    study = Refinement(scenario.name)
-    for label, n, dt in runs:
+        plan.append((f"{n} links, step x{f:g}", n, f * step_of(n)))
+    runs = []
+    for label, n, dt in plan:
         options = dataclasses.replace(base, links_per_module=n, timestep=dt)
         row = RefinementRow(label, n, dt or step_of(n))
         start = time.perf_counter()
+        mj = None
         try:
             mj = backends.run("mujoco", scenario, options)
         except SimulationError as exc:
             row.error = str(exc)
-        else:
+        row.wall_s = time.perf_counter() - start
+        runs.append((row, mj))
+    return runs
+
+
+def measure_refinement(
+    scenario: Scenario,
+    reference: Trajectory,
+    runs: list[tuple[RefinementRow, Trajectory | None]],
+) -> Refinement:
+    """The refinement of ``runs`` (:func:`refinement_runs`): each run's speed error, head and
+    CoM RMS against ``reference`` as the crawl's verdict takes them."""
+    from .metrics import all_metrics
+
+    study = Refinement(scenario.name)
+    for row, mj in runs:
+        row = dataclasses.replace(row)
+        if mj is not None:
             values = {m.name: m.value for m in all_metrics(scenario, reference, mj, "law")}
             row.speed_error = values.get("speed_error", math.nan)
             row.head_rms, row.com_rms = values["head_rms"], values["com_rms"]
-        row.wall_s = time.perf_counter() - start
         study.rows.append(row)
     return study

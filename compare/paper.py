@@ -23,7 +23,14 @@ from . import page
 from .backends import MJ_GROUNDS, MJ_WATERS
 from .calibration import calibrate_native
 from .convergence import DEFAULT_LINKS, convergence_runs, measure_convergence
-from .crawl import CRAWL_STUDIES, REFINE_STUDY, crawl_study, is_crawl, refinement_study
+from .crawl import (
+    CRAWL_STUDIES,
+    REFINE_STUDY,
+    crawl_study,
+    is_crawl,
+    measure_refinement,
+    refinement_runs,
+)
 from .report import CrossValidation, compare_backends, run_reference
 
 T = TypeVar("T")
@@ -106,7 +113,7 @@ class Job:
         videos: render a side-by-side video of each study (needs ``softsnake_mj.render``).
         save_trajectories: write every trajectory under ``trajectories/``.
         refinement: on the ground, refine the law path's step and chain on
-            ``compare.crawl.REFINE_STUDY`` (when it runs; ``compare.crawl.refinement_study``).
+            ``compare.crawl.REFINE_STUDY`` (when it runs; ``compare.crawl.refinement_runs``).
         video_fps: frames per second of the videos (None: :func:`study_video_fps`, 30 for
             the drops and 10 for the gaits, whose waves have a 12.6 s period).
     """
@@ -179,8 +186,7 @@ def run_job(
     does the work that needs no reference while the main one runs the studies: it warms the
     kernels, runs the convergence study's MuJoCo models and renders each study's video.
     """
-    convergence = job.convergence_links and "gait1" in job.scenarios
-    helper = Background(usable_cores() > 1 and (job.videos or bool(convergence)))
+    helper = Background(usable_cores() > 1 and (job.videos or bool(_reference_free(job))))
     try:
         if helper.active:
             helper.submit(warm_kernels)
@@ -206,8 +212,13 @@ def _run_job(
     refs: dict[str, tuple[Scenario, Trajectory]] = {}
     written: dict[str, Path] = {}
     ground = job.terrain == "ground"
-    convergence = None  # the convergence study's runs, in the helper while the studies run
-    if job.convergence_links and "gait1" in job.scenarios:
+    runs = _reference_free(job)  # the runs that need no reference, in the helper meanwhile
+    convergence = refinement = None
+    if "refinement" in runs:
+        refinement = helper.submit(
+            refinement_runs, study(REFINE_STUDY, job.law, job.duration), job.options
+        )
+    if "convergence" in runs:
         convergence = helper.submit(
             convergence_runs,
             study("gait1", job.law, job.duration),
@@ -246,7 +257,7 @@ def _run_job(
                 tag = "DEVIATION (documented): " + ", ".join(report.failed)
             log(f"[{name}] {report.mode}: {tag}")
     if ground:
-        _ground_extras(job, cv, refs, progress, log)
+        _ground_extras(job, cv, refs, refinement, log)
     calibrate = job.calibration_evaluations and {"gait1", "gait2"} <= refs.keys()
     if calibrate and "native" in job.waters and job.law != "points":
         cv.notes.append(NO_CALIBRATION.format(law=job.law))
@@ -266,10 +277,12 @@ def _run_job(
         scenario, ref = refs["gait1"]
         cv.convergence = measure_convergence(scenario, ref, convergence())
     if videos is not None:
-        cv.videos = videos.result()
-        written.update({f"video {k}": out / v for k, v in cv.videos.items()})
+        cv.videos = videos.names()
     log("[report] writing ...")
-    html = page.render(cv)
+    html = page.render(cv)  # drawn while the child renders the last videos
+    if videos is not None:
+        videos.result()
+        written.update({f"video {k}": out / v for k, v in cv.videos.items()})
     written.update(cv.write(out, html))
     return cv, written
 
@@ -278,18 +291,32 @@ def _ground_extras(
     job: Job,
     cv: CrossValidation,
     refs: dict[str, tuple[Scenario, Trajectory]],
-    progress: bool,
+    refinement: Callable[[], list] | None,
     log: Callable[[str], None],
 ) -> None:
-    """The ground job's refinement of the law path (and the note on what it leaves out)."""
+    """The ground job's refinement of the law path (``refinement``: the result of its runs,
+    :func:`compare.crawl.refinement_runs`) and the note on what it leaves out."""
     if job.convergence_links or job.calibration_evaluations:
         cv.notes.append(GROUND_SWIM_ONLY.format(study=REFINE_STUDY))
         log(f"[note] {cv.notes[-1]}")
-    if job.refinement and REFINE_STUDY in refs and "law" in job.grounds:
+    if refinement is not None:
         log(f"[refinement] law path on {REFINE_STUDY}: smaller steps, more links ...")
         scenario, ref = refs[REFINE_STUDY]
-        cv.refinement = refinement_study(scenario, ref, job.options)
+        cv.refinement = measure_refinement(scenario, ref, refinement())
         log(f"[refinement] {cv.refinement.verdict()}")
+
+
+def _reference_free(job: Job) -> tuple[str, ...]:
+    """The job's studies whose MuJoCo runs need no reference ("convergence", on gait 1
+    afloat; "refinement", on the ground's REFINE_STUDY): they run first in the job's second
+    process, measured once the references are there."""
+    out = ()
+    if job.terrain == "water" and job.convergence_links and "gait1" in job.scenarios:
+        out += ("convergence",)
+    ground = job.terrain == "ground" and "law" in job.grounds
+    if ground and job.refinement and REFINE_STUDY in job.scenarios:
+        out += ("refinement",)
+    return out
 
 
 def usable_cores() -> int:
@@ -391,8 +418,13 @@ class VideoJob:
             args = ([self._queued[-1]], self._out, False)
             self._pending.append(self._helper.submit(render_pairs, *args))
 
+    def names(self) -> dict[str, str]:
+        """The file names (relative to ``out``) by study of the videos queued so far."""
+        return {name: video_file(name) for name, *_ in self._queued}
+
     def result(self) -> dict[str, str]:
-        """The videos' file names (relative to ``out``) by study, once all are written."""
+        """The videos' file names (relative to ``out``) by study (:meth:`names`), once all
+        are written."""
         if not self._helper.active:
             return render_pairs(self._queued, self._out, self._progress)
         videos = {}
@@ -429,6 +461,11 @@ def study_video_fps(name: str) -> float:
     return DROP_VIDEO_FPS if name.endswith("drop") else GAIT_VIDEO_FPS
 
 
+def video_file(name: str) -> str:
+    """The video of study ``name``, relative to the job's folder."""
+    return f"videos/{name}.mp4"
+
+
 def render_pairs(
     sources: Sequence[tuple[str, Trajectory, Trajectory, float]],
     out: Path,
@@ -440,7 +477,7 @@ def render_pairs(
 
     videos = {}
     for name, ref, mj, fps in sources:
-        rel = f"videos/{name}.mp4"
+        rel = video_file(name)
         render_video((ref, mj), Path(out) / rel, fps=fps, progress=progress)
         videos[name] = rel
     return videos
