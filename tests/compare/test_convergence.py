@@ -79,3 +79,32 @@ def test_rows_keep_the_report_json_keys() -> None:
     assert "timestep" not in bad.to_dict() and math.isnan(bad.to_dict()["speed_error"])
     with pytest.raises(KeyError, match="not a tracked error"):
         ok.value("wall_s")
+
+
+@pytest.mark.slow
+def test_runs_in_the_second_process_measure_as_in_the_first(short_gait) -> None:
+    """The main job runs the study's MuJoCo models in its second process
+    (``compare.paper.Background``, spawned) and measures them in the first: every row equals
+    the one-process study's, wall times aside (MuJoCo is deterministic, and the trajectories
+    cross the pipe as they are)."""
+    import json
+
+    from compare.convergence import convergence_runs, measure_convergence
+    from compare.paper import Background
+
+    scenario, ref = short_gait
+    grid = ((2,), ("law",), ("equality",))
+    steps = {"timestep_factors": (0.5,), "timestep_links": 2}
+    here = convergence_study(scenario, ref, *grid, **steps)
+    helper = Background(True)
+    try:
+        runs = helper.submit(convergence_runs, scenario, *grid, **steps)()
+        helper.join()
+    finally:
+        helper.close()
+    there = measure_convergence(scenario, ref, runs)
+
+    def rows(study):
+        return json.dumps([{**r.to_dict(), "wall_s": 0} for r in study.rows])
+
+    assert len(there.rows) == 3 and rows(there) == rows(here)
