@@ -129,3 +129,33 @@ def test_job_rejects_bad_names() -> None:
         Job(scenarios=("swim",))
     with pytest.raises(ValueError, match="Job.waters"):
         Job(waters=("volume",))
+
+
+@pytest.mark.slow
+def test_the_job_measures_the_convergence_alike_on_one_core_and_two(tmp_path, monkeypatch) -> None:
+    """With two cores the job's convergence runs go to its second process before the studies
+    (``compare.paper.Background``), on one core they run in the job's own process after them:
+    the study is the same, wall times aside."""
+    from compare import paper
+
+    job = Job(
+        scenarios=("gait1",),
+        waters=("law",),
+        duration=0.5,
+        convergence_links=(2,),
+        convergence_couplings=("equality",),
+        timestep_factors=(0.5,),
+        timestep_links=2,
+        calibration_evaluations=0,
+        videos=False,
+        save_trajectories=False,
+    )
+    studies, logs = {}, {1: [], 2: []}
+    for cores in (1, 2):
+        monkeypatch.setattr(paper, "usable_cores", lambda cores=cores: cores)
+        cv, _ = run_job(job, tmp_path / str(cores), progress=False, log=logs[cores].append)
+        rows = [{**r.to_dict(), "wall_s": 0} for r in cv.convergence.rows]
+        studies[cores] = json.dumps(rows)
+    assert studies[1] == studies[2] and len(json.loads(studies[1])) == 3
+    where = [[line for line in logs[n] if line.startswith("[convergence]")] for n in (1, 2)]
+    assert "background" not in where[0][0] and "(run in the background)" in where[1][0]
