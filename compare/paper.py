@@ -4,14 +4,10 @@ on the ground (``Job(terrain="ground")``) the crawling studies of ``compare.craw
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
-import multiprocessing
-import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TypeVar
 
 from custom_model import scenarios
 from custom_model.params import WATER_MODELS, WaterParams
@@ -21,6 +17,7 @@ from softsnake_mj.options import MjcfOptions
 
 from . import page
 from .backends import MJ_GROUNDS, MJ_WATERS
+from .background import Background, usable_cores
 from .calibration import calibrate_native
 from .convergence import DEFAULT_LINKS, convergence_runs, measure_convergence
 from .crawl import (
@@ -32,8 +29,6 @@ from .crawl import (
     refinement_runs,
 )
 from .report import CrossValidation, compare_backends, run_reference
-
-T = TypeVar("T")
 
 STUDIES = ("drop", "gait1", "gait2")
 TERRAINS = ("water", "ground")  # Job.terrain: the swimming studies, or the crawling ones
@@ -184,12 +179,12 @@ def run_job(
     previous report (or none), never a half-written one. Trajectories are written as they
     finish, each atomically. With two cores or more a second process (:class:`Background`)
     does the work that needs no reference while the main one runs the studies: it warms the
-    kernels, runs the convergence study's MuJoCo models and renders each study's video.
+    kernels, runs the MuJoCo models of the convergence study (afloat) or of the refinement (on
+    the ground) and renders each study's video.
     """
     helper = Background(usable_cores() > 1 and (job.videos or bool(_reference_free(job))))
     try:
-        if helper.active:
-            helper.submit(warm_kernels)
+        helper.warm()
         videos = None
         if job.videos:
             videos = VideoJob(out, job.video_fps, log, background=helper, progress=progress)
@@ -319,64 +314,6 @@ def _reference_free(job: Job) -> tuple[str, ...]:
     return out
 
 
-def usable_cores() -> int:
-    """The cores this process may run on (its CPU affinity, else the machine's count)."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        return os.cpu_count() or 1
-
-
-class Background:
-    """The job's second process (``spawn``: a fresh interpreter and off-screen GL context),
-    running submitted calls one after another in submission order; or, where ``enabled`` is
-    False, none: each call then runs in the caller when its result is asked for.
-
-    A failure in the child is raised where its result is asked for.
-    """
-
-    def __init__(self, enabled: bool) -> None:
-        self._pool = multiprocessing.get_context("spawn").Pool(1) if enabled else None
-        self._warm: Callable[[], object] | None = None
-
-    @property
-    def active(self) -> bool:
-        """Whether a second process runs the calls."""
-        return self._pool is not None
-
-    def submit(self, fn: Callable[..., T], *args: object, **kwargs: object) -> Callable[[], T]:
-        """Queue ``fn(*args, **kwargs)``; returns the function that waits for its result.
-        :func:`warm_kernels` is remembered for :meth:`wait_warm`."""
-        if self._pool is None:
-            return functools.partial(fn, *args, **kwargs)
-        pending = self._pool.apply_async(fn, args, kwargs)
-        if fn is warm_kernels:
-            self._warm = pending.get
-        return pending.get
-
-    def wait_warm(self) -> None:
-        """Wait for the child's kernels (:func:`warm_kernels`, when submitted): on a
-        machine's first run, waiting for a compilation in progress costs less than compiling
-        it again here."""
-        if self._warm is not None:
-            self._warm()
-            self._warm = None
-
-    def join(self) -> None:
-        """Wait for the child to finish what was submitted and stop it."""
-        if self._pool is not None:
-            self._pool.close()
-            self._pool.join()
-            self._pool = None
-
-    def close(self) -> None:
-        """Stop the child, also in the middle of a call (after an error or an interrupt);
-        nothing once :meth:`join` has run."""
-        if self._pool is not None:
-            self._pool.terminate()
-            self._pool = None
-
-
 class VideoJob:
     """One side-by-side video (reference | MuJoCo) per study, of its first water model (or
     ground path), at ``fps`` frames per second (None: :func:`study_video_fps`), written under
@@ -439,20 +376,6 @@ class VideoJob:
         interrupt: the videos are then not written)."""
         if self._own:
             self._helper.close()
-
-
-def warm_kernels() -> None:
-    """Load the numba kernels a first run compiles, from the disk cache, or compile them into
-    it: the reference's Jacobian and output kernels (``warm_up(solver=False)``: the main
-    job's first reference run compiles its solver meanwhile and then finds these cached) and
-    MuJoCo's law path (a 0.05 s run of gait 1, ~15 s to compile). Run first in the job's
-    second process (:class:`Background`), so that on a machine's first run the compilations
-    share the two cores."""
-    import softsnake_mj
-    from custom_model.compiled import warm_up
-
-    warm_up(solver=False)
-    softsnake_mj.simulate(scenarios.gait1(duration=0.05))
 
 
 def study_video_fps(name: str) -> float:

@@ -84,13 +84,13 @@ def test_rows_keep_the_report_json_keys() -> None:
 @pytest.mark.slow
 def test_runs_in_the_second_process_measure_as_in_the_first(short_gait) -> None:
     """The main job runs the study's MuJoCo models in its second process
-    (``compare.paper.Background``, spawned) and measures them in the first: every row equals
+    (``compare.background.Background``, spawned) and measures them in the first: every row equals
     the one-process study's, wall times aside (MuJoCo is deterministic, and the trajectories
     cross the pipe as they are)."""
     import json
 
     from compare.convergence import convergence_runs, measure_convergence
-    from compare.paper import Background
+    from compare.background import Background
 
     scenario, ref = short_gait
     grid = ((2,), ("law",), ("equality",))

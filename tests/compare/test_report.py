@@ -134,7 +134,7 @@ def test_job_rejects_bad_names() -> None:
 @pytest.mark.slow
 def test_the_job_measures_the_convergence_alike_on_one_core_and_two(tmp_path, monkeypatch) -> None:
     """With two cores the job's convergence runs go to its second process before the studies
-    (``compare.paper.Background``), on one core they run in the job's own process after them:
+    (``compare.background.Background``), on one core they run in the job's own process after them:
     the study is the same, wall times aside."""
     from compare import paper
 
