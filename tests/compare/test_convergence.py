@@ -89,8 +89,8 @@ def test_runs_in_the_second_process_measure_as_in_the_first(short_gait) -> None:
     cross the pipe as they are)."""
     import json
 
-    from compare.convergence import convergence_runs, measure_convergence
     from compare.background import Background
+    from compare.convergence import convergence_runs, measure_convergence
 
     scenario, ref = short_gait
     grid = ((2,), ("law",), ("equality",))
