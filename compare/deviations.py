@@ -7,14 +7,15 @@ shown as DEVIATION (the report and the page say which metrics and why) instead o
 other failing metric still fails it, and the metrics keep their tolerances and verdicts. Nothing
 here moves a tolerance: it records, measured, where a native water departs from the law by
 design (a native drop's splash, the native volume variant's gait 2, the native ground's
-landing and its symmetric friction on the anisotropic crawls), so that the report shows it as such.
+landing, its symmetric friction on the anisotropic crawls and its fixed contact shares on the
+isotropic extension wave), so that the report shows it as such.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .crawl import CRAWL_STUDIES, isotropic, wave_of
+from .crawl import CRAWL_STUDIES, ISO_SUFFIX, PREFIX, isotropic, wave_of
 
 
 @dataclass(frozen=True)
@@ -109,7 +110,26 @@ def _crawl_deviations() -> tuple[Deviation, ...]:
     )
 
 
-DEVIATIONS += _crawl_deviations()
+# The isotropic extension wave crawls by the load's travelling shift alone.
+EXTENSION_LOAD = (
+    "The law's contacts carry k_g per metre of their slice's current length (ds = L_j / 20), "
+    "so a module that extends, and is longer, carries more of the weight, and one that "
+    "contracts carries less. On isotropic friction the extension wave crawls only by this "
+    "travelling shift of load. MuJoCo's contact parameters are model constants: each native "
+    "contact keeps its link's share at half the free extension, whatever the module's length. "
+    "Measured: the reference with every contact's share held equal crawls 5e-5 mm/s instead "
+    "of 0.101 mm/s; the native at a tenth of its friction rows' added mass crawls 1e-4 mm/s, at "
+    "1/1110 s and 1/4440 s alike."
+)
+DEVIATIONS += _crawl_deviations() + (
+    Deviation(
+        "ground/native",
+        f"{PREFIX}extension{ISO_SUFFIX}",
+        ("speed_error",),
+        EXTENSION_LOAD,
+        "docs/native-ground.md, 'What the failures are not, and what sets them'",
+    ),
+)
 
 
 def deviation_of(mode: str, scenario: str, failed: list[str]) -> Deviation | None:

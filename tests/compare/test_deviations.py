@@ -30,6 +30,18 @@ def test_volume_native_drop_deviation_is_its_own() -> None:
     assert deviation_of("volume/native", "gait2", ["head_rms"]) is None
 
 
+def test_the_isotropic_extension_deviates_in_its_speed_only() -> None:
+    """The native ground's fixed contact shares cannot shift the load as an extending module
+    does: the isotropic extension wave's speed is a deviation, its paths and every other
+    isotropic crawl still fail as before."""
+    d = deviation_of("ground/native", "crawl_extension_iso", ["speed_error"])
+    assert d is not None and "share" in d.why
+    assert deviation_of("ground/native", "crawl_extension_iso", ["head_rms", "speed_error"]) is None
+    for name in ("crawl_gait1_iso", "crawl_gait2_iso", "crawl_fast_iso"):
+        assert deviation_of("ground/native", name, ["speed_error"]) is None
+    assert deviation_of("ground/law", "crawl_extension_iso", ["speed_error"]) is None
+
+
 def test_every_deviation_says_why_and_where() -> None:
     for d in DEVIATIONS:
         assert d.metrics and len(d.why) > 40 and d.doc.startswith("docs/")
