@@ -114,3 +114,19 @@ def run_timed(
     start = time.perf_counter()
     traj = backend.runner(scenario, options, progress)
     return traj, time.perf_counter() - start
+
+
+def run_mujoco_or_diverge(
+    scenario: Scenario, options: MjcfOptions | None = None
+) -> tuple[Trajectory | None, str | None, float]:
+    """One MuJoCo run of a study that records a divergence instead of stopping: the
+    trajectory (None where it diverged), the ``SimulationError``'s message (None where it
+    did not) and the wall time [s]."""
+    from custom_model.errors import SimulationError
+
+    start = time.perf_counter()
+    try:
+        traj, error = run("mujoco", scenario, options), None
+    except SimulationError as exc:
+        traj, error = None, str(exc)
+    return traj, error, time.perf_counter() - start

@@ -5,7 +5,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -13,7 +12,6 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from custom_model.errors import SimulationError
 from custom_model.progress import is_terminal
 from custom_model.scenarios import Scenario
 from custom_model.trajectory import Trajectory
@@ -302,15 +300,9 @@ def convergence_runs(
             base, links_per_module=n, water=water, coupling=coupling, timestep=dt
         )
         row = ConvergenceRow(n, water, coupling, study="links" if dt is None else "timestep")
-        start = time.perf_counter()
-        mj = None
-        try:
-            mj = backends.run("mujoco", scenario, options)
-        except SimulationError as exc:
-            row.error = str(exc)
-        else:
+        mj, row.error, row.wall_s = backends.run_mujoco_or_diverge(scenario, options)
+        if mj is not None:
             row.timestep = mj.metadata.get("solver", {}).get("timestep")
-        row.wall_s = time.perf_counter() - start
         runs.append(ConvergenceRun(row, mj))
         if dt is None:
             derived[water, coupling, n] = runs[-1]

@@ -179,9 +179,6 @@ def refinement_runs(
     together approach the reference. Each row (errors not yet measured) with its run (None
     where it diverged, the row then holding the error); the runs need no reference: the
     ground job runs them in its second process."""
-    import time
-
-    from custom_model.errors import SimulationError
     from softsnake_mj.model import derive_timestep
     from softsnake_mj.options import MjcfOptions
 
@@ -206,13 +203,7 @@ def refinement_runs(
     for label, n, dt in plan:
         options = dataclasses.replace(base, links_per_module=n, timestep=dt)
         row = RefinementRow(label, n, dt or step_of(n))
-        start = time.perf_counter()
-        mj = None
-        try:
-            mj = backends.run("mujoco", scenario, options)
-        except SimulationError as exc:
-            row.error = str(exc)
-        row.wall_s = time.perf_counter() - start
+        mj, row.error, row.wall_s = backends.run_mujoco_or_diverge(scenario, options)
         runs.append((row, mj))
     return runs
 
