@@ -201,30 +201,12 @@ class ConvergenceRun:
 
 
 def convergence_study(
-    scenario: Scenario,
-    reference: Trajectory,
-    links: Sequence[int] = DEFAULT_LINKS,
-    waters: Sequence[str] = backends.MJ_WATERS,
-    couplings: Sequence[str] = ("equality", "free"),
-    base: MjcfOptions | None = None,
-    timestep_factors: Sequence[float] = (),
-    timestep_links: int = 8,
-    free_max_links: int = 32,
-    progress: bool = False,
+    scenario: Scenario, reference: Trajectory, *args: Any, **kwargs: Any
 ) -> ConvergenceStudy:
     """Run MuJoCo for every combination and measure its errors against ``reference``:
-    :func:`measure_convergence` of :func:`convergence_runs` (whose arguments these are)."""
-    runs = convergence_runs(
-        scenario,
-        links,
-        waters,
-        couplings,
-        base,
-        timestep_factors=timestep_factors,
-        timestep_links=timestep_links,
-        free_max_links=free_max_links,
-        progress=progress,
-    )
+    :func:`measure_convergence` of :func:`convergence_runs` (``args`` and ``kwargs`` are its
+    arguments after ``scenario``)."""
+    runs = convergence_runs(scenario, *args, **kwargs)
     return measure_convergence(scenario, reference, runs)
 
 
