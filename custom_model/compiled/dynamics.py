@@ -185,7 +185,7 @@ def terms(model: Model, buf: Buffers, t: float, q: np.ndarray, qd: np.ndarray) -
     if st != OK:
         return st
     ws = buf.ws
-    evaluate(q, qd, model.geo, ws, True, True)
+    evaluate(q, qd, model.geo, ws, True, True, False)
     mass_matrix(model.body, model.geo, ws, buf.M)
     h = buf.h
     inertial_forces(model.body, model.geo, ws, h)
@@ -230,7 +230,7 @@ def jacobian(model: Model, buf: Buffers, t: float, y: np.ndarray, out: np.ndarra
     if st != OK:
         return st
     ws = buf.ws
-    evaluate(q, qd, model.geo, ws, True, True)
+    evaluate(q, qd, model.geo, ws, True, True, False)
     mass_matrix(model.body, model.geo, ws, buf.M)
     kq, cv = buf.kq, buf.cv
     st = wlaw.stiffness_terms(

@@ -48,7 +48,7 @@ def ground_from(a: np.ndarray, i: int) -> GroundCoeffs:
                         a[i + 7], a[i + 8])  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _geometry(g: GroundCoeffs, o: np.ndarray, v_o: np.ndarray, t: np.ndarray,
               omega: np.ndarray, e: np.ndarray) -> float:  # fmt: skip
     """e (5, 3) rows: n, t_h, b_h, p, v; returns |t_h| (below VERTICAL_LIMIT: not formed)."""
@@ -71,7 +71,7 @@ def _geometry(g: GroundCoeffs, o: np.ndarray, v_o: np.ndarray, t: np.ndarray,
     return level
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def contact_law(
     g: GroundCoeffs, o: np.ndarray, v_o: np.ndarray, t: np.ndarray, omega: np.ndarray,
     ds: float, e: np.ndarray, friction: np.ndarray,
@@ -104,7 +104,7 @@ def contact_law(
     return normal
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def contact_derivatives(g: GroundCoeffs, o: np.ndarray, v_o: np.ndarray, t: np.ndarray,
                         omega: np.ndarray, ds: float, e: np.ndarray, dfdpz: np.ndarray,
                         dfdv: np.ndarray) -> bool:  # fmt: skip

@@ -35,7 +35,10 @@ class Geometry(NamedTuple):
     the series coefficients of E, E', E'' at theta^(2k) and theta^(2k+1) (see
     :func:`split_coefficients`); kmax: (S,) number of coordinates a slice depends on (those of
     its own module and the modules below it, 8 + 2 m; the rest of its Jacobian rows are zero);
-    rest_length L0 [m], radius r [m], inv2r = 1 / (2 r) [1/m].
+    rest_length L0 [m], radius r [m], inv2r = 1 / (2 r) [1/m]; n_bias: the leading slices
+    whose bias accelerations the dynamics reads (the mass nodes); idle_start, idle_stop: the
+    slices the dynamics never reads (the skin rings where no water law samples them; an empty
+    range otherwise), left out of its evaluations (``every=False``).
     """
 
     n_modules: int
@@ -49,6 +52,9 @@ class Geometry(NamedTuple):
     rest_length: float
     radius: float
     inv2r: float
+    n_bias: int
+    idle_start: int
+    idle_stop: int
 
 
 class Work(NamedTuple):
@@ -73,6 +79,7 @@ class Work(NamedTuple):
     frame_rate: np.ndarray  # (n,)
     tmp3: np.ndarray  # (N, 3) scratch
     tip_dp: np.ndarray  # (2, n) complex: frame_j dp/dl_jk at module j's tip
+    series: np.ndarray  # (7, S + n) the modal series' sums (:func:`series`)
 
 
 def make_work(n_modules: int, n_slices: int) -> Work:
@@ -84,7 +91,7 @@ def make_work(n_modules: int, n_slices: int) -> Work:
         f((S, 3)), f((S, 3, 3)), f((S, N, 3)), f((S, N, 3)), f((S, 3)), f((S, 3)), f((S, 3)),
         f((S, 3)), f((3, 3)), f((3, 3)), f((4, n)), f((8, S + n), np.complex128),
         f((3, n + 1), np.complex128), f((2, S), np.complex128), f((S, 2 * n), np.complex128),
-        f(S + n, np.complex128), f(n), f((N, 3)), f((2, n), np.complex128),
+        f(S + n, np.complex128), f(n), f((N, 3)), f((2, n), np.complex128), f((7, S + n)),
     )  # fmt: skip
 
 
@@ -132,36 +139,51 @@ def split_coefficients(coeffs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 @njit(cache=True)
-def series(th: float, ceven: np.ndarray, codd: np.ndarray) -> tuple[complex, complex, complex]:
-    """E, E', E'' at theta from the truncated series (``kinematics.modal_series``), by Horner
-    in theta^2 over the even and the odd powers."""
-    u = th * th
-    m = ceven.shape[1]
-    a0 = a1 = a2 = 0.0
-    b0 = b1 = b2 = 0.0
-    for k in range(m - 1, -1, -1):
-        a0 = a0 * u + ceven[0, k]
-        a1 = a1 * u + ceven[1, k]
-        a2 = a2 * u + ceven[2, k]
-        b0 = b0 * u + codd[0, k]
-        b1 = b1 * u + codd[1, k]
-        b2 = b2 * u + codd[2, k]
-    return complex(a0, th * b0), complex(th * b1, a1), complex(a2, th * b2)
+def series(geo: Geometry, mod_f: np.ndarray, out: np.ndarray) -> None:
+    """The sums of the truncated series of E, E', E'' (``kinematics.modal_series``) at every
+    entry's theta = xi phi, by Horner in theta^2, into ``out`` (7, S + n): rows 0-2 the even
+    powers' (Re E, Im E', Re E''), rows 3-5 the odd powers' over theta (Im E, Re E', Im E''),
+    row 6 theta^2.
+
+    Each sum runs over the terms outside and the entries inside, so that the entries'
+    independent Horner chains run side by side (the inner loop vectorises) instead of one
+    after the other; each entry sums the same terms in the same order as a scalar Horner.
+    """
+    ceven, codd = geo.ceven, geo.codd
+    u = out[6]
+    for e in range(out.shape[1]):
+        th = geo.local[e] * mod_f[1, geo.module[e]]
+        u[e] = th * th
+    out[:6, :] = 0.0
+    for r in range(6):
+        acc = out[r]
+        coeffs = ceven[r] if r < 3 else codd[r - 3]
+        for k in range(coeffs.shape[0] - 1, -1, -1):
+            c = coeffs[k]
+            for e in range(acc.shape[0]):
+                acc[e] = acc[e] * u[e] + c
 
 
 @njit(cache=True)
-def plane_chain(q: np.ndarray, geo: Geometry, ws: Work) -> None:
-    """Module shape functions of every entry and the chain of module frames in the base plane."""
+def plane_chain(q: np.ndarray, geo: Geometry, ws: Work, every: bool) -> None:
+    """Module shape functions of every entry (``every=False``: but the idle slices) and the
+    chain of module frames in the base plane."""
     n, S, inv2r = geo.n_modules, geo.n_slices, geo.inv2r
     mf, ent, chain = ws.mod_f, ws.ent, ws.chain
     for j in range(n):
         l1, l2 = q[6 + 2 * j], q[7 + 2 * j]
         mf[0, j] = geo.rest_length + 0.5 * (l1 + l2)
         mf[1, j] = (l1 - l2) * inv2r
+    sr = ws.series
+    series(geo, mf, sr)
     for e in range(S + n):
+        if not every and geo.idle_start <= e < geo.idle_stop:
+            continue
         m, xi = geo.module[e], geo.local[e]
         th = xi * mf[1, m]
-        e0, e1, e2 = series(th, geo.ceven, geo.codd)
+        e0 = complex(sr[0, e], th * sr[3, e])
+        e1 = complex(th * sr[4, e], sr[1, e])
+        e2 = complex(sr[2, e], th * sr[5, e])
         ie, ide = 1j * e0, 1j * e1
         lx = mf[0, m] * xi
         dp_dl = xi * ie
@@ -184,6 +206,8 @@ def plane_chain(q: np.ndarray, geo: Geometry, ws: Work) -> None:
         ws.tip_dp[0, j] = chain[0, j] * ent[1, S + j]
         ws.tip_dp[1, j] = chain[0, j] * ent[2, S + j]
     for s in range(S):
+        if not every and geo.idle_start <= s < geo.idle_stop:
+            continue
         m = geo.module[s]
         fs = chain[0, m]
         xs = chain[1, m] + fs * ent[0, s]
@@ -227,13 +251,16 @@ def world(z: complex, rb: np.ndarray, c: int) -> float:
 
 
 @njit(cache=True)
-def slice_positions(q: np.ndarray, geo: Geometry, ws: Work, with_jac: bool) -> None:
-    """x, R (and with_jac: Jv, Jw) of every slice (after :func:`plane_chain`, :func:`base_frame`).
+def slice_positions(q: np.ndarray, geo: Geometry, ws: Work, with_jac: bool, every: bool) -> None:
+    """x, R (and with_jac: Jv, Jw) of every slice (``every=False``: but the idle ones; after
+    :func:`plane_chain`, :func:`base_frame`).
 
     Jacobian rows from ``geo.kmax[s]`` on are zero and left unwritten: nothing reads them.
     """
     rb, ax = ws.rb, ws.axes
     for s in range(geo.n_slices):
+        if not every and geo.idle_start <= s < geo.idle_stop:
+            continue
         xs, eth = ws.X[0, s], ws.X[1, s]
         r0, r1, r2 = world(xs, rb, 0), world(xs, rb, 1), world(xs, rb, 2)
         ws.x[s, 0], ws.x[s, 1], ws.x[s, 2] = q[0] + r0, q[1] + r1, q[2] + r2
@@ -290,7 +317,8 @@ def base_rates(
 
 @njit(cache=True)
 def plane_accelerations(qd: np.ndarray, geo: Geometry, ws: Work) -> None:
-    """Bias accelerations of every entry in the plane and their sums along the chain."""
+    """Bias accelerations in the plane of the first ``geo.n_bias`` slices and the module tips,
+    and their sums along the chain."""
     n, S, inv2r = geo.n_modules, geo.n_slices, geo.inv2r
     mf, ent, chain = ws.mod_f, ws.ent, ws.chain
     for j in range(n):
@@ -301,6 +329,8 @@ def plane_accelerations(qd: np.ndarray, geo: Geometry, ws: Work) -> None:
     for j in range(1, n):
         ws.frame_rate[j] = ws.frame_rate[j - 1] + mf[3, j - 1]
     for e in range(S + n):
+        if geo.n_bias <= e < S:
+            continue
         m, xi = geo.module[e], geo.local[e]
         lde, phide, fre = mf[2, m], mf[3, m], ws.frame_rate[m]
         lx = mf[0, m] * xi
@@ -313,8 +343,10 @@ def plane_accelerations(qd: np.ndarray, geo: Geometry, ws: Work) -> None:
 
 
 @njit(cache=True)
-def slice_velocities(q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work) -> None:
-    """v, w, a (= J'v Q') and al (= J'w Q') of every slice (after :func:`slice_positions`).
+def slice_velocities(q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work, every: bool) -> None:
+    """v, w of every slice (``every=False``: but the idle ones) and a (= J'v Q'), al (= J'w Q')
+    of the first ``geo.n_bias``, the only ones the dynamics reads (after
+    :func:`slice_positions`).
 
     v = J_v Q' and w = J_w Q' are summed by their structure (the columns of J_v, J_w above):
     v = x_b' + w_b x r + R_b(X'), w = w_b - Theta' e_y, with X' = sum_c dX_c l_c' and
@@ -327,12 +359,13 @@ def slice_velocities(q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work) -> 
     e0, e1, e2 = rb[0, 1], rb[1, 1], rb[2, 1]
     swe = cross3(w0, w1, w2, e0, e1, e2)
     for s in range(S):
+        if not every and geo.idle_start <= s < geo.idle_stop:
+            continue
         xd = 0j
         rate = 0.0
         for c in range(n2):
             xd += ws.dX[s, c] * qd[6 + c]
             rate += geo.dtheta[s, c] * qd[6 + c]
-        xdd = ws.chain[2, geo.module[s]] + ws.acc[s]
         r0, r1, r2 = ws.x[s, 0] - q[0], ws.x[s, 1] - q[1], ws.x[s, 2] - q[2]
         d0, d1, d2 = world(xd, rb, 0), world(xd, rb, 1), world(xd, rb, 2)
         t0, t1, t2 = cross3(w0, w1, w2, r0, r1, r2)
@@ -342,6 +375,9 @@ def slice_velocities(q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work) -> 
         ws.w[s, 0] = w0 - rate * e0
         ws.w[s, 1] = w1 - rate * e1
         ws.w[s, 2] = w2 - rate * e2
+        if s >= geo.n_bias:
+            continue
+        xdd = ws.chain[2, geo.module[s]] + ws.acc[s]
         c0, c1, c2 = cross3(b0, b1, b2, r0, r1, r2)
         u0, u1, u2 = cross3(w0, w1, w2, t0, t1, t2)
         k0, k1, k2 = cross3(w0, w1, w2, d0, d1, d2)
@@ -355,13 +391,15 @@ def slice_velocities(q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work) -> 
 
 @njit(cache=True, inline="always")  # into its callers (see bdf's docstring)
 def evaluate(
-    q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work, with_vel: bool, with_jac: bool
-) -> None:
+    q: np.ndarray, qd: np.ndarray, geo: Geometry, ws: Work, with_vel: bool, with_jac: bool,
+    every: bool,
+) -> None:  # fmt: skip
     """Fill ``ws`` with the world kinematics of every slice (the pose must be checked first):
-    positions and orientations, with_jac: the Jacobians, with_vel: velocities and the bias
-    accelerations."""
-    plane_chain(q, geo, ws)
+    positions and orientations, with_jac: the Jacobians, with_vel: velocities and the mass
+    nodes' bias accelerations; ``every=False`` (the dynamics' evaluations) leaves the idle
+    slices out (``Geometry.idle_start``)."""
+    plane_chain(q, geo, ws, every)
     base_frame(q, ws)
-    slice_positions(q, geo, ws, with_jac)
+    slice_positions(q, geo, ws, with_jac, every)
     if with_vel:
-        slice_velocities(q, qd, geo, ws)
+        slice_velocities(q, qd, geo, ws, every)

@@ -35,7 +35,7 @@ from .hull import Hull, make_hull_work
 from .kinematics import BEND, EULER, LENGTH, Geometry, make_work, split_coefficients
 from .outputs import sample_outputs
 from .volume_law import VERTICAL, law_coeffs
-from .water import VOLUME, Water, make_skin
+from .water import POINTS, VOLUME, Water, make_skin
 
 STEPS_PER_CALL = 256  # BDF steps between returns to Python (progress updates)
 
@@ -60,7 +60,11 @@ def supported(scenario: Scenario, options: SolverOptions) -> str | None:
     return None
 
 
-def _geometry(scenario: Scenario, options: SolverOptions, xi: np.ndarray) -> Geometry:
+def _geometry(
+    scenario: Scenario, options: SolverOptions, xi: np.ndarray, n_mass: int, idle: range
+) -> Geometry:
+    """The kinematics' geometry of the slices at ``xi``: the first ``n_mass`` are the mass
+    nodes, ``idle`` the slices the dynamics does not read."""
     p = scenario.params
     n = p.n_modules
     module, local = split_global_xi(xi, n)
@@ -80,6 +84,9 @@ def _geometry(scenario: Scenario, options: SolverOptions, xi: np.ndarray) -> Geo
         float(p.rest_length),
         float(p.radius),
         inv2r,
+        n_mass,
+        idle.start,
+        idle.stop,
     )
 
 
@@ -132,7 +139,12 @@ def build(model: ReferenceModel) -> tuple[Model, Buffers]:
     hull_xi = dyn.hull.xi if dyn.hull is not None else np.zeros(0)
     ground_xi = dyn.ground.xi if dyn.ground is not None else np.zeros(0)
     xi = np.concatenate([dyn.mass_xi, dyn.ring_xi, hull_xi, ground_xi])
-    geo = _geometry(s, model.options, xi)
+    n_mass, n_rings = int(dyn.n_mass), int(dyn.ring_xi.size)
+    # The skin rings are the points law's samples; no other law's dynamics reads them (the
+    # outputs, which evaluate every slice, do).
+    points = WATER_LAWS[w.model].code == POINTS
+    rings = range(n_mass, n_mass) if points else range(n_mass, n_mass + n_rings)
+    geo = _geometry(s, model.options, xi, n_mass, rings)
     body = Body(
         np.asarray(dyn.mass, float),
         np.asarray(dyn.disc_inertia, float),
@@ -144,7 +156,6 @@ def build(model: ReferenceModel) -> tuple[Model, Buffers]:
     # The coefficients come from the numpy law object itself (NoWater has none: zeros).
     law = dyn.water_model
     sigma = np.asarray(dyn.sigma, float)
-    n_rings = int(dyn.ring_xi.size)
     wat = Water(
         WATER_LAWS[w.model].code,
         float(getattr(law, "drag_gain", 0.0)),

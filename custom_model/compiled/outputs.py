@@ -41,7 +41,7 @@ def sample_outputs(
         if st != OK:
             buf.info[0] = st
             return i
-        evaluate(q, qd, model.geo, ws, True, False)
+        evaluate(q, qd, model.geo, ws, True, False, True)
         for c in range(3):
             acc = 0.0
             for s in range(mass.shape[0]):
