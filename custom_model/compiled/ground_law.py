@@ -104,7 +104,7 @@ def contact_law(
     return normal
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def contact_derivatives(g: GroundCoeffs, o: np.ndarray, v_o: np.ndarray, t: np.ndarray,
                         omega: np.ndarray, ds: float, e: np.ndarray, dfdpz: np.ndarray,
                         dfdv: np.ndarray) -> bool:  # fmt: skip
