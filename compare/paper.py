@@ -319,7 +319,7 @@ class VideoJob:
     ground path), at ``fps`` frames per second (None: :func:`study_video_fps`), written under
     ``out/videos/``.
 
-    With a ``background`` process (a :class:`Background`, or True for one of its own) each
+    With an active ``background`` process (a :class:`Background`, which its owner stops) each
     study's video renders there from the moment :meth:`add` hands it over, while the caller
     runs the next studies; :meth:`result` waits for all of them. Rendering is the main job's
     largest single cost (about half of ``softsnake paper`` on a CPU renderer). Progress bars
@@ -333,14 +333,13 @@ class VideoJob:
         fps: float | None,
         log: Callable[[str], None],
         *,
-        background: bool | Background,
+        background: Background,
         progress: bool = True,
     ) -> None:
         self._out, self._fps, self._log, self._progress = Path(out), fps, log, progress
         self._queued: list[tuple[str, Trajectory, Trajectory, float]] = []
         self._pending: list[Callable[[], dict[str, str]]] = []
-        self._own = not isinstance(background, Background)  # a process of its own to stop
-        self._helper = Background(background) if self._own else background
+        self._helper = background
 
     def add(self, name: str, reference: Trajectory, mujoco: Trajectory) -> None:
         """Queue the video of study ``name`` (a study's later reports add nothing)."""
@@ -367,15 +366,7 @@ class VideoJob:
         videos = {}
         for pending in self._pending:
             videos.update(pending())
-        if self._own:
-            self._helper.join()
         return videos
-
-    def close(self) -> None:
-        """Stop a background render of its own that is still running (after an error or an
-        interrupt: the videos are then not written)."""
-        if self._own:
-            self._helper.close()
 
 
 def study_video_fps(name: str) -> float:

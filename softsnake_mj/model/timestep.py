@@ -404,11 +404,10 @@ def derive_timestep(
     if acting_ground(ground, options) == "law":
         bound = min(bound, MAX_DAMPING_STEP / ground_rate(params, ground))
 
+    scale = SAFETY_NATIVE_GROUND if native_ground else safety  # native: the limit with contacts
+
     def step(limit: float) -> float:  # rounded down to a divisor of 1/30 s
-        scaled = safety * limit
-        if native_ground:  # the limit with the contacts
-            scaled = scaled * SAFETY_NATIVE_GROUND / safety
-        return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * min(scaled, bound))))
+        return 1.0 / (30.0 * math.ceil(1.0 / (30.0 * min(scale * limit, bound))))
 
     # The step is a nondecreasing function of the limit: once both ends of the bisection's
     # bracket give the same step, so does every limit between them.

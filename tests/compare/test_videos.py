@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import softsnake_mj
+from compare.background import Background
 from compare.paper import VideoJob
 from custom_model import scenarios, simulate
 from tests.softsnake_mj.test_render import read_back
@@ -26,10 +27,12 @@ def test_background_videos_are_the_foreground_frames(pair, tmp_path):
     logs = []
     written = {}
     for background in (False, True):
-        job = VideoJob(tmp_path / str(background), FPS, logs.append, background=background)
+        helper = Background(background)
+        job = VideoJob(tmp_path / str(background), FPS, logs.append, background=helper)
         job.add("gait1", *pair)
         job.add("gait1", *pair)  # a study's second report (its other water) adds nothing
         assert job.result() == {"gait1": "videos/gait1.mp4"}
+        helper.join()
         written[background] = read_back(tmp_path / str(background) / "videos" / "gait1.mp4")
     assert len(logs) == 2 and "in the background" in logs[1]
     assert len(written[True]) == len(written[False]) == 3
@@ -40,9 +43,10 @@ def test_background_videos_are_the_foreground_frames(pair, tmp_path):
 
 @pytest.mark.slow
 def test_a_failure_in_the_child_is_raised_by_result(pair, tmp_path):
-    job = VideoJob(tmp_path, -1.0, lambda s: None, background=True)  # fps out of range
+    helper = Background(True)
+    job = VideoJob(tmp_path, -1.0, lambda s: None, background=helper)  # fps out of range
     job.add("gait1", *pair)
     with pytest.raises(ValueError, match="fps must be a number"):
         job.result()
-    job.close()
+    helper.close()
     assert not (tmp_path / "videos" / "gait1.mp4").exists()
