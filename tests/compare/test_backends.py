@@ -23,6 +23,7 @@ def _runs():
             yield f"{name}/{water}", name, MjcfOptions(water=water)
 
 
+@pytest.mark.compiles_kernels  # its first run compiles the reference's and the law path's kernels
 @pytest.mark.parametrize("model", WATER_MODELS)
 def test_every_backend_runs_or_refuses_a_water_model_alike(model):
     """A 0.05 s drop with ``WaterParams(model=...)`` on every row of the table: each run
