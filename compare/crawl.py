@@ -113,6 +113,29 @@ def crawl_study(name: str, duration: float | None = None) -> Scenario:
     return scenarios.crawl(gait, ground=ground, water=DRY, duration=duration, name=name)
 
 
+# -- the crawl studies' MuJoCo step -------------------------------------------------------------
+# Each MuJoCo path's derived step divided by these in the crawl studies: the smallest such
+# subdivision at which a further halving moves the serpentine crawls' speeds by at most 1.4 %
+# on that path (docs/ground.md, "The studies' step"). At the derived step, sized for
+# stability, each path carries a first-order step error in a slow crawl's net motion (law:
+# crawl_fast -7.5 %; native: crawl_gait1_iso -15 %), which the studies would charge to the
+# models; the refinement keeps the law path's at the derived step in the report.
+STUDY_STEP_DIVISIONS = {"law": 2, "native": 4}
+
+
+def study_options(scenario: Scenario, options: MjcfOptions) -> MjcfOptions:
+    """``options`` for the crawl study ``scenario``: where they derive the step, that of their
+    ground path (``options.ground``, the law by default) divided by
+    :data:`STUDY_STEP_DIVISIONS` (still a divisor of 1/30 s); a step they set is kept."""
+    if options.timestep is not None or scenario.ground is None:
+        return options
+    from softsnake_mj.model import derive_timestep
+
+    dt = derive_timestep(scenario.params, scenario.water, options, scenario.ground)
+    steps = round(1.0 / (30.0 * dt)) * STUDY_STEP_DIVISIONS[options.ground or "law"]
+    return dataclasses.replace(options, timestep=1.0 / (30.0 * steps))
+
+
 # -- the step and chain refinement of a crawl ----------------------------------------------------
 REFINE_STUDY = f"{PREFIX}fast"  # the fastest wave: the largest slip rates per step
 REFINE_FACTORS = (0.5, 0.25)  # the derived step scaled by these

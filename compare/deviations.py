@@ -127,7 +127,7 @@ DEVIATIONS += _crawl_deviations() + (
         f"{PREFIX}extension{ISO_SUFFIX}",
         ("speed_error",),
         EXTENSION_LOAD,
-        "docs/native-ground.md, 'What the failures are not, and what sets them'",
+        "docs/native-ground.md, 'The extension wave: the load shift'",
     ),
 )
 

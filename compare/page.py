@@ -7,6 +7,7 @@ import math
 import platform
 
 from . import plots
+from .crawl import STUDY_STEP_DIVISIONS
 from .html import esc, figure, fmt, page, table
 from .metrics import Metric
 from .report import CrossValidation, Report
@@ -236,7 +237,10 @@ def refinement_section(cv: CrossValidation) -> str:
         f"<h2>The law path refined ({esc(st.scenario)})</h2>"
         "<p>The ground law at every step, at the derived step, at smaller steps and with more "
         "links per module: which part of the crawl's error is the step's and which the "
-        f"chain's. {esc(st.verdict())}.</p>" + table(head, rows, left=1)
+        f"chain's. {esc(st.verdict())}. The studies above run each path at its derived step "
+        f"divided by {esc(str(STUDY_STEP_DIVISIONS))} (<code>compare.crawl."
+        "STUDY_STEP_DIVISIONS</code>), where their crawls have converged in the step.</p>"
+        + table(head, rows, left=1)
     )
 
 

@@ -27,6 +27,7 @@ from .crawl import (
     is_crawl,
     measure_refinement,
     refinement_runs,
+    study_options,
 )
 from .report import CrossValidation, compare_backends, run_reference
 
@@ -239,6 +240,8 @@ def _run_job(
             helper.wait_warm()
             field_name = "ground" if ground else "water"
             options = dataclasses.replace(job.options, **{field_name: mode})
+            if ground:
+                options = study_options(scenario, options)
             report = compare_backends(scenario, options, reference=ref, progress=progress)
             report.wall["reference"] = wall
             cv.reports.append(report)

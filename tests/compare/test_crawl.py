@@ -210,20 +210,33 @@ def test_the_drop_lands_on_the_law_path_as_on_the_reference(tmp_path):
     assert "Submerged skin points" not in html and "Ground contacts at rest" in html
 
 
+def test_study_options_keep_a_set_step_and_leave_swimming_alone():
+    """``crawl.study_options`` subdivides only a derived step, and only on the ground."""
+    kept = MjcfOptions(ground="native", timestep=LAW_STEP)
+    assert crawl.study_options(study("crawl_gait1"), kept) is kept
+    derived = MjcfOptions()
+    assert crawl.study_options(study("gait1"), derived) is derived
+
+
 # -- the command line ----------------------------------------------------------------------------
 @pytest.mark.slow
 def test_compare_runs_a_ground_study_on_both_paths(tmp_path, capsys):
     """0.07 s of the 3 cm drop on both ground paths: both fall freely (the tubes reach the
     ground at 0.078 s), so the paths agree to MuJoCo's step (< 0.1 mm) and nothing touches the
-    ground (the normal force is 0 on both)."""
+    ground (the normal force is 0 on both). With no --timestep each path runs at the crawl
+    studies' step, its derived step (law 1/1110 s, native 1/270 s) divided by
+    ``STUDY_STEP_DIVISIONS`` (a --timestep is kept: the paper job's test below)."""
     out = tmp_path / "rep"
     argv = ["compare", "--terrain", "ground", "--scenario", "crawl_drop", "--duration", "0.07"]
-    argv += ["--timestep", STEP_TEXT]  # both paths at the law's step: none derived
     assert main([*argv, "--out", str(out), "--quiet", "--strict"]) == 0
     text = capsys.readouterr().out
     assert "crawl_drop/ground/law" in text and "crawl_drop/ground/native" in text
     data = json.loads((out / "report.json").read_text())
     assert list(data["reports"]) == ["crawl_drop/ground/law", "crawl_drop/ground/native"]
+    derived = {"law": 1 / 1110, "native": 1 / 270}
+    for path, r in zip(derived, data["reports"].values(), strict=True):
+        step = derived[path] / crawl.STUDY_STEP_DIVISIONS[path]
+        assert r["mujoco_solver"]["timestep"] == pytest.approx(step, rel=1e-9), path
     for r in data["reports"].values():
         assert r["passed"] and r["metrics"]["com_rms"]["value"] < 1e-4 / L
         assert r["metrics"]["ground_fz_rms"]["reference"] == 0.0
