@@ -218,6 +218,23 @@ def test_study_options_keep_a_set_step_and_leave_swimming_alone():
     assert crawl.study_options(study("gait1"), derived) is derived
 
 
+@pytest.mark.slow
+def test_the_native_fast_isotropic_crawl_passes_at_the_studies_step():
+    """crawl_fast_iso, the native path's worst isotropic crawl, at the studies' step (a quarter
+    of the derived 3.70 ms): within its 10 % of the reference's speed and 0.05 L of its paths
+    (measured -7.4 %, 0.005 L). At the derived step it errs by 17 %, a step error: at 0.90 and
+    0.45 ms the native speeds agree to 0.4 % (docs/ground.md, "The studies' step")."""
+    from compare.report import compare_backends
+
+    s = study("crawl_fast_iso")
+    options = crawl.study_options(s, MjcfOptions(ground="native"))
+    assert options.timestep == pytest.approx(1 / 1080, rel=1e-9)
+    report = compare_backends(s, options)
+    m = by_name(report.metrics)
+    assert abs(m["speed_error"].value) < CRAWL_TARGETS["native"]["speed_error"].hi
+    assert report.passed, report.failed
+
+
 # -- the command line ----------------------------------------------------------------------------
 @pytest.mark.slow
 def test_compare_runs_a_ground_study_on_both_paths(tmp_path, capsys):
