@@ -118,7 +118,7 @@ def crawl_study(name: str, duration: float | None = None) -> Scenario:
 # subdivision at which a further halving moves the serpentine crawls' speeds by at most 1.4 %
 # on that path (docs/ground.md, "The studies' step"). At the derived step, sized for
 # stability, each path carries a first-order step error in a slow crawl's net motion (law:
-# crawl_fast -7.5 %; native: crawl_gait1_iso -15 %), which the studies would charge to the
+# crawl_fast -7.5 %; native: crawl_fast_iso -17 %), which the studies would charge to the
 # models; the refinement keeps the law path's at the derived step in the report.
 STUDY_STEP_DIVISIONS = {"law": 2, "native": 4}
 
