@@ -240,8 +240,7 @@ def _run_job(
             helper.wait_warm()
             field_name = "ground" if ground else "water"
             options = dataclasses.replace(job.options, **{field_name: mode})
-            if ground:
-                options = study_options(scenario, options)
+            options = study_options(scenario, options)  # afloat: unchanged
             report = compare_backends(scenario, options, reference=ref, progress=progress)
             report.wall["reference"] = wall
             cv.reports.append(report)

@@ -250,7 +250,7 @@ def test_compare_runs_a_ground_study_on_both_paths(tmp_path, capsys):
     assert "crawl_drop/ground/law" in text and "crawl_drop/ground/native" in text
     data = json.loads((out / "report.json").read_text())
     assert list(data["reports"]) == ["crawl_drop/ground/law", "crawl_drop/ground/native"]
-    derived = {"law": 1 / 1110, "native": 1 / 270}
+    derived = {"law": LAW_STEP, "native": 1 / 270}
     for path, r in zip(derived, data["reports"].values(), strict=True):
         step = derived[path] / crawl.STUDY_STEP_DIVISIONS[path]
         assert r["mujoco_solver"]["timestep"] == pytest.approx(step, rel=1e-9), path
