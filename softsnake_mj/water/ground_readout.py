@@ -4,10 +4,11 @@ The native ground (``MjcfOptions.ground="native"``) puts on every link s capsule
 two tubes (``softsnake_mj.model.native_ground``); a capsule's contact pair with the ground
 plane makes up to two contacts, the lowest points of its end spheres on the tube axes. This
 readout gives each of the K = 2 s nb contacts in the law's order (slice-major, a capsule's
-contacts being a slice's: tail to head, the +r tube then the -r one) its force from
-``mj_contactForce`` in world axes (the normal along +z, the friction in the plane) and its
-point: the lowest point of its sphere, the law's p (penetration ground_z - p_z; MuJoCo applies
-the force half the penetration above it). A tube not touching has zero force.
+contacts being a slice's: tail to head, the +r tube then the -r one) its force as
+``mj_contactForce`` gives it (:func:`contact_forces`, every contact at once) in world axes
+(the normal along +z, the friction in the plane) and its point: the lowest point of its
+sphere, the law's p (penetration ground_z - p_z; MuJoCo applies the force half the
+penetration above it). A tube not touching has zero force.
 
 Each contact is counted once: MuJoCo's contact list holds every active contact once, and a
 capsule's two contacts are told apart by the side of its centre they lie on.
@@ -40,7 +41,8 @@ class NativeGroundReadout:
         geom = mujoco.mjtObj.mjOBJ_GEOM
         names = capsule_names(geometry.nb, s)
         self.capsules = np.array([mujoco.mj_name2id(model, geom, n) for n in names])
-        self.index = {int(g): i for i, g in enumerate(self.capsules)}
+        self.slot = np.full(model.ngeom, -1)  # each geom's capsule index, -1 for no capsule
+        self.slot[self.capsules] = np.arange(self.capsules.size)
         self.radius = model.geom_size[self.capsules, 0]
         self.half = model.geom_size[self.capsules, 1]
         # each capsule's axis in its link's frame, turned to point from the +r tube to the -r
@@ -65,20 +67,46 @@ class NativeGroundReadout:
         point = ends.copy()
         point[..., 2] -= self.radius[:, None]
         normal, friction = np.zeros(ends.shape[:2]), np.zeros(ends.shape)
-        local = np.zeros(6)
-        for c in range(data.ncon):
-            con = data.contact[c]
-            i = self.index.get(int(con.geom2))
-            if i is None:  # the pairs put the plane first, the capsule second
-                continue
-            mujoco.mj_contactForce(model, data, c, local)
-            world = con.frame.reshape(3, 3).T @ local[:3]  # the force on geom2, the capsule
-            centre = 0.5 * (ends[i, 0] + ends[i, 1])
-            e = int(np.dot(con.pos - centre, ends[i, 1] - ends[i, 0]) > 0.0)
-            normal[i, e] = world[2]
-            friction[i, e, :2] = world[:2]
+        con = data.contact
+        slot = self.slot[con.geom2]  # the pairs put the plane first, the capsule second
+        keep = (slot >= 0) & (con.efc_address >= 0)
+        i = slot[keep]
+        world = np.einsum(
+            "cij,ci->cj", con.frame[keep].reshape(-1, 3, 3), contact_forces(model, data, keep)
+        )  # the force on geom2, the capsule, in world axes
+        centre = 0.5 * (ends[i, 0] + ends[i, 1])
+        along = np.einsum("cj,cj->c", con.pos[keep] - centre, ends[i, 1] - ends[i, 0])
+        e = (along > 0.0).astype(int)  # which end sphere: the side of the centre it lies on
+        normal[i, e] = world[:, 2]
+        friction[i, e, :2] = world[:, :2]
         return {
             "contact_point": point.reshape(-1, 3),
             "contact_normal": normal.reshape(-1),
             "contact_friction": friction.reshape(-1, 3),
         }
+
+
+def contact_forces(model: mujoco.MjModel, data: mujoco.MjData, keep: np.ndarray) -> np.ndarray:
+    """The normal and two tangential forces (C, 3) in their contact frames of the contacts
+    ``keep`` selects (ncon,) (each with constraint rows), as ``mj_contactForce`` gives them:
+    the elliptic cone's rows as they are, the pyramidal cone's edges decoded (the normal the
+    sum of the 2 (dim - 1) edges, tangent k (f_2k - f_2k+1) mu_k); a frictionless contact
+    (dim 1) has its normal row only."""
+    con = data.contact
+    adr, dim = con.efc_address[keep], con.dim[keep]
+    out = np.zeros((adr.size, 3))
+    if model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
+        for k in range(3):
+            has = dim > k
+            out[has, k] = data.efc_force[adr[has] + k]
+        return out
+    mu = con.friction[keep]
+    for k in range(2):  # the tangents, then every edge into the normal
+        has = dim > k + 1
+        pair = data.efc_force[adr[has] + 2 * k], data.efc_force[adr[has] + 2 * k + 1]
+        out[has, k + 1] = (pair[0] - pair[1]) * mu[has, k]
+    for k in range(2 * (int(dim.max(initial=1)) - 1)):
+        has = 2 * (dim - 1) > k
+        out[has, 0] += data.efc_force[adr[has] + k]
+    out[dim == 1, 0] = data.efc_force[adr[dim == 1]]  # a frictionless contact: its one row
+    return out

@@ -35,6 +35,7 @@ from softsnake_mj.model.timestep import (
     stability_limit,
 )
 from softsnake_mj.simulate import SnakeModel
+from softsnake_mj.water import ground_readout
 from tests.custom_model.test_ground import (
     DRY,
     GROUND,
@@ -105,6 +106,33 @@ def test_the_contacts_follow_the_tubes_in_the_laws_order():
         axes = d.xmat[body].reshape(3, 3)
         assert abs(frame[1] @ axes[:, 0]) == pytest.approx(1.0, abs=1e-9)  # across
         assert abs(frame[2] @ axes[:, 2]) == pytest.approx(1.0, abs=1e-9)  # along
+
+
+BOXES = """<mujoco><option cone="{cone}"/><worldbody><geom type="plane" size="1 1 .1" condim="1"/>
+{bodies}</worldbody></mujoco>"""
+BOX = """<body pos="{x} 0 .0099"><freejoint/>
+<geom type="box" size=".01 .01 .01" condim="{condim}" friction=".3 .2 .01"/></body>"""
+
+
+@pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
+def test_the_readouts_contact_forces_are_mj_contact_force(cone: str):
+    """``ground_readout.contact_forces`` reads every contact's force at once as
+    ``mj_contactForce`` does one by one, to the last bit (the same copies and sums): boxes of
+    every contact dimension sliding on a plane, on either cone."""
+    bodies = "".join(BOX.format(x=0.05 * i, condim=c) for i, c in enumerate((1, 3, 4, 6)))
+    m = mujoco.MjModel.from_xml_string(BOXES.format(cone=cone, bodies=bodies))
+    d = mujoco.MjData(m)
+    d.qvel[0::6], d.qvel[1::6] = 0.2, -0.1
+    for _ in range(20):
+        mujoco.mj_step(m, d)
+    mujoco.mj_forward(m, d)
+    assert set(d.contact.dim) == {1, 3, 4, 6}  # every dimension, each box on its corners
+    expected = np.zeros((d.ncon, 6))
+    for c in range(d.ncon):
+        mujoco.mj_contactForce(m, d, c, expected[c])
+    assert np.abs(expected[:, 1:3]).max() > 1e-3  # the friction acts
+    got = ground_readout.contact_forces(m, d, np.ones(d.ncon, bool))
+    np.testing.assert_array_equal(got, expected[:, :3])
 
 
 def test_the_native_ground_needs_the_robots_tree():
