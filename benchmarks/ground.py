@@ -12,7 +12,12 @@ beside gait 1 swimming (``scenarios.gait1``, the points law, as long), real-time
   ``MjcfOptions(water="native")`` swimming;
 - "task": the dm_control task ``soft_snake/crawl`` (swimming: ``swim``), control steps per
   second of random actions over one episode's first CONTROL_STEPS steps (not a real-time
-  factor: see the unit column).
+  factor: see the unit column);
+- "task-2dt": the same with the crawl at twice its derived step (the divisor of 1/30 s next
+  to it, ``MjcfOptions(timestep=1/540)``: the stepper splits the steps where the sticking
+  friction needs it; the paper's gaits crawl within 0.2 % of the derived step's speeds, the
+  omega = 2 rad/s wave 7 % slower, ``docs/suite.md``, "Speed of the crawl task"), the swim at
+  its derived step (twice it would be split at almost every step).
 Each row gives both (the best of REPEATS runs), the ratio crawl / swim measured side by side in
 this run, and the crawl's target. Targets (2-core machine): reference >= 100x, MuJoCo law path
 >= 30x, native >= 60x, the crawl task >= 500 control steps/s. The machine may be shared: numbers
@@ -45,9 +50,13 @@ TERRAINS = ("crawl", "swim")
 WARM_UP = 0.2  # s simulated once per variant and terrain before timing it
 REPEATS = 3  # timed runs per variant and terrain: the best is shown
 CONTROL_STEPS = 300  # task rows: control steps timed per run
-VARIANTS = ("reference", "mujoco-law", "mujoco-native", "task")
-TARGETS = {"reference": 100.0, "mujoco-law": 30.0, "mujoco-native": 60.0, "task": 500.0}
-UNITS = {"task": "steps/s"}
+VARIANTS = ("reference", "mujoco-law", "mujoco-native", "task", "task-2dt")
+TARGETS = {
+    "reference": 100.0, "mujoco-law": 30.0, "mujoco-native": 60.0, "task": 500.0,
+    "task-2dt": 500.0,
+}  # fmt: skip
+UNITS = {"task": "steps/s", "task-2dt": "steps/s"}
+STEP_FACTOR = 2  # "task-2dt": the crawl's physics step over its derived one
 
 
 def scenario(terrain: str, duration: float) -> Scenario:
@@ -64,11 +73,16 @@ def _timed(run: Callable[[], object]) -> float:
     return time.perf_counter() - start
 
 
-def _task_rate(terrain: str, steps: int) -> float:
-    """Control steps per second of the crawl or swim task under random actions."""
+def _task_rate(terrain: str, steps: int, step_factor: int = 1) -> float:
+    """Control steps per second of the crawl or swim task under random actions, at
+    about ``step_factor`` times its derived physics step."""
     from softsnake_mj import suite
 
     env = suite.load("soft_snake", terrain, task_kwargs={"random": 0})
+    if step_factor != 1:  # a divisor of the 1/30 s control step, as the derived step is
+        per_control = round(1.0 / (30.0 * env.physics.timestep()))
+        options = MjcfOptions(timestep=1.0 / (30.0 * (per_control // step_factor)))
+        env = suite.load("soft_snake", terrain, task_kwargs={"random": 0, "mjcf_options": options})
     spec = env.action_spec()
     rng = np.random.default_rng(0)
     env.reset()
@@ -79,8 +93,9 @@ def _task_rate(terrain: str, steps: int) -> float:
 
 def measure(variant: str, terrain: str, duration: float) -> float:
     """Real-time factor (control steps per second for "task") of one variant on one terrain."""
-    if variant == "task":
-        return _task_rate(terrain, CONTROL_STEPS if duration > WARM_UP else 5)
+    if variant.startswith("task"):
+        factor = STEP_FACTOR if variant == "task-2dt" and terrain == "crawl" else 1
+        return _task_rate(terrain, CONTROL_STEPS if duration > WARM_UP else 5, factor)
     sc = scenario(terrain, duration)
     if variant == "reference":
         return sc.duration / _timed(lambda: simulate_reference(sc))

@@ -59,6 +59,24 @@ def test_mujoco_runs_the_ground_law_at_a_step_its_friction_allows():
     assert dt * rate <= tables.MAX_DAMPING_STEP * (1 + 1e-12)
 
 
+@pytest.mark.slow
+def test_gait2_crawls_alike_at_twice_the_derived_step():
+    """Past the derived step the stepper splits each law step whose dt x rate exceeds
+    MAX_DAMPING_STEP, where the friction sticks (``softsnake_mj.stepper``), so twice the step
+    stays stable; and a slow crawl's speed carries no step error worth the name: gait 2 over
+    two periods crawls at 1/540 s as at the derived 1/1110 s within 0.2 %, the bound
+    docs/suite.md states for the paper's gaits (measured 0.06 %, 0.005 % over the study's
+    three periods; the omega = 2 rad/s wave moves 7 %: "Speed of the crawl task")."""
+    s = scenarios.crawl(PAPER_GAITS["gait2"], duration=2 * PAPER_GAITS["gait2"].period)
+    dt = derive_timestep(s.params, s.water, MjcfOptions(), s.ground)
+    assert dt == pytest.approx(1 / 1110)
+    speed = {  # 1/540 s: the divisor of 1/30 s next to 2 dt (the outputs fall on steps)
+        n: simulate(s, MjcfOptions(timestep=1 / n)).swimming_speed(s.gait.period)
+        for n in (1110, 540)
+    }
+    assert speed[540] == pytest.approx(speed[1110], rel=2e-3)
+
+
 # -- 1. resting on dry ground -------------------------------------------------------------------
 def test_the_crawl_start_rests_at_lambda_g_over_k_g():
     """The reference's rest (``statics.rest_equilibrium``) mapped to the chain is the chain's:
