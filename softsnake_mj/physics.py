@@ -38,7 +38,7 @@ from .model.root import joint_addresses  # noqa: E402
 from .options import MjcfOptions  # noqa: E402
 from .stepper import Stepper  # noqa: E402
 from .suite.scene import scene_xml  # noqa: E402
-from .water.ground_readout import NativeGroundReadout  # noqa: E402
+from .water.ground_readout import NativeGroundReadout, contact_forces  # noqa: E402
 from .water.mode import acting_ground, acting_water  # noqa: E402
 
 
@@ -300,26 +300,15 @@ class SnakePhysics(dm_mujoco.Physics):
 
     def _native_module_normals(self) -> np.ndarray:
         """:meth:`module_normal_forces` of the native ground from the solver's constraint
-        forces (the normal row of each contact's elliptic cone, the sum of its pyramid's edges
-        otherwise, as ``mj_contactForce``), array-wise: the same numbers as summing
-        :meth:`contacts`, without its per-contact loop. A contact belongs to its capsule's
-        module (:func:`native_contact_modules`)."""
+        forces (each contact's normal as ``mj_contactForce`` gives it:
+        ``ground_readout.contact_forces``), without the per-contact fields of :meth:`contacts`.
+        A contact belongs to its capsule's module (:func:`native_contact_modules`)."""
         m, d = self.model.ptr, self._solved()
         n = self.config.params.n_modules
-        ncon = d.ncon
-        out = np.zeros(n)
-        if ncon == 0:
-            return out
+        if d.ncon == 0:
+            return np.zeros(n)
         con = d.contact
-        module = self._module_of_geom[con.geom[:ncon]].max(axis=1)  # the capsule's module
-        adr, dim = con.efc_address[:ncon], con.dim[:ncon]
-        ok = (module >= 0) & (adr >= 0)
-        module, adr, dim = module[ok], adr[ok], dim[ok]
-        if m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
-            normal = d.efc_force[adr]
-        else:  # the pyramid's 2 (dim - 1) edges each carry a share of the normal force
-            rows = np.maximum(2 * (dim - 1), 1)
-            normal = np.array(
-                [d.efc_force[a : a + r].sum() for a, r in zip(adr, rows, strict=True)]
-            )
-        return np.bincount(module, weights=normal, minlength=n)
+        module = self._module_of_geom[con.geom].max(axis=1)  # the capsule's module
+        ok = (module >= 0) & (con.efc_address >= 0)
+        normal = contact_forces(m, d, ok)[:, 0]
+        return np.bincount(module[ok], weights=normal, minlength=n)
